@@ -1,0 +1,63 @@
+#pragma once
+// A taught target point (thesis 4.2.5, 4.2.6). Its pose is its node's placement:
+// target points are normally attached to their robot's link 0 (the base frame), so
+// the origin *is* the pose in the robot base frame that tables and pendants show.
+
+#include <optional>
+#include <string>
+
+#include "ukms/kinematics/chain.hpp"
+#include "ukms/kinematics/configuration.hpp"
+#include "ukms/scene/object.hpp"
+
+namespace ukms {
+
+enum class MoveType { joint, linear, circular };
+std::string_view to_string(MoveType t);
+std::optional<MoveType> parse_move_type(std::string_view s);
+
+class TargetPoint : public Object3D {
+ public:
+  static constexpr std::string_view kTypeId = "target";
+  ~TargetPoint() override;
+
+  /// Joint values stored when the point was taught, as the file holds them: deg for
+  /// revolute joints, mm for prismatic ones (the robot's chain tells which). Empty: none.
+  const std::vector<double>& stored_joint_values() const { return stored_joints_; }
+  /// The stored values for `chain` in rad/mm, or nullopt if none or the count differs.
+  std::optional<JointVector> stored_joints(const Chain& chain) const;
+  /// Stores `q` (rad/mm) of `chain`, converting to file units.
+  void set_stored_joints(const Chain& chain, const JointVector& q);
+  void clear_stored_joints();
+
+  /// A configuration the user pinned (fields 0 = free), or nullopt.
+  const std::optional<Configuration>& pinned_configuration() const { return pinned_; }
+  void set_pinned_configuration(std::optional<Configuration> c);
+
+  /// Name of the robot this point belongs to.
+  const std::string& robot() const { return robot_; }
+  void set_robot(std::string name);
+
+  /// Motion attributes used when the point is added to a path.
+  MoveType move_type() const { return move_type_; }
+  double speed() const { return speed_; }  ///< mm/s for linear/circular, % for joint moves
+  double zone() const { return zone_; }    ///< blend radius, mm (0 = fine)
+
+ protected:
+  TargetPoint() = default;
+
+ private:
+  std::vector<PropertyInfo> do_properties() const final;
+  PropertyValue do_get(std::string_view key) const final;
+  Status do_set(std::string_view key, const PropertyValue& value) final;
+  std::string_view do_type_id() const final { return kTypeId; }
+
+  std::vector<double> stored_joints_;
+  std::optional<Configuration> pinned_;
+  std::string robot_;
+  MoveType move_type_ = MoveType::linear;
+  double speed_ = 250.0;
+  double zone_ = 0.0;
+};
+
+}  // namespace ukms

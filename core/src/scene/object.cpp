@@ -1,0 +1,128 @@
+#include "ukms/scene/object.hpp"
+
+#include <array>
+#include <cassert>
+
+#include "ukms/math/convention.hpp"
+
+namespace ukms {
+namespace {
+
+std::vector<PropertyInfo> common_properties() {
+  std::vector<PropertyInfo> p(4);
+  p[0] = {.key = "colour", .label = "Colour", .group = "Appearance", .type = PropertyType::colour};
+  p[1] = {.key = "material", .label = "Material", .group = "Appearance", .type = PropertyType::text};
+  p[2] = {.key = "visible", .label = "Visible", .group = "Appearance", .type = PropertyType::boolean};
+  p[3] = {.key = "origin",
+          .label = "Origin",
+          .group = "Placement",
+          .type = PropertyType::pose,
+          .unit = "mm, deg",
+          .description = "Placement in the parent frame: x, y, z (mm); yaw, pitch, roll (deg), "
+                         "R = Rx(yaw) Ry(pitch) Rz(roll)"};
+  return p;
+}
+
+bool is_common(std::string_view key) {
+  return key == "colour" || key == "material" || key == "visible" || key == "origin";
+}
+
+}  // namespace
+
+Pose to_pose(const PoseValue& v) {
+  const std::array<double, 6> values{v.x, v.y, v.z, v.yaw, v.pitch, v.roll};
+  auto p = pose_from_values(Convention::thesis, values);
+  assert(p && "to_pose(): non-finite pose value");
+  return p ? *p : Pose::Identity();
+}
+
+PoseValue to_pose_value(const Pose& p) {
+  auto v = pose_to_values(Convention::thesis, p);
+  return {v[0], v[1], v[2], v[3], v[4], v[5]};
+}
+
+Object3D::~Object3D() = default;
+
+std::string_view Object3D::type_id() const { return do_type_id(); }
+
+PoseValue Object3D::origin_value() const { return to_pose_value(origin_); }
+
+void Object3D::set_colour(const Colour& c) {
+  colour_ = c;
+  touch();
+}
+void Object3D::set_material(std::string material) {
+  material_ = std::move(material);
+  touch();
+}
+void Object3D::set_visible(bool visible) {
+  visible_ = visible;
+  touch();
+}
+void Object3D::set_origin(const Pose& parent_T_object) {
+  assert(parent_T_object.matrix().allFinite() && "Object3D::set_origin(): non-finite pose");
+  origin_ = parent_T_object;
+  touch();
+}
+
+std::vector<PropertyInfo> Object3D::properties() const {
+  std::vector<PropertyInfo> all = common_properties();
+  for (PropertyInfo& p : do_properties()) all.push_back(std::move(p));
+  return all;
+}
+
+std::optional<PropertyInfo> Object3D::property(std::string_view key) const {
+  for (PropertyInfo& p : properties())
+    if (p.key == key) return std::move(p);
+  return std::nullopt;
+}
+
+Expected<PropertyValue> Object3D::get(std::string_view key) const {
+  if (key == "colour") return PropertyValue{colour_};
+  if (key == "material") return PropertyValue{material_};
+  if (key == "visible") return PropertyValue{visible_};
+  if (key == "origin") return PropertyValue{origin_value()};
+  if (!property(key)) return Error{"object type '" + std::string(type_id()) +
+                                   "' has no property '" + std::string(key) + "'"};
+  return do_get(key);
+}
+
+Status Object3D::set(std::string_view key, const PropertyValue& value) {
+  auto info = property(key);
+  if (!info)
+    return Error{"object type '" + std::string(type_id()) + "' has no property '" +
+                 std::string(key) + "'"};
+  if (auto problem = validate(*info, value)) return Error{*problem};
+  if (is_common(key)) {
+    if (key == "colour") set_colour(std::get<Colour>(value));
+    else if (key == "material") set_material(std::get<std::string>(value));
+    else if (key == "visible") set_visible(std::get<bool>(value));
+    else set_origin(to_pose(std::get<PoseValue>(value)));
+    return Status::ok();
+  }
+  Status s = Status::ok();
+  try {
+    s = do_set(key, value);
+  } catch (const std::exception& e) {
+    return Error{"setting '" + std::string(key) + "' failed: " + e.what()};
+  } catch (...) {
+    return Error{"setting '" + std::string(key) + "' failed"};
+  }
+  if (s) touch();
+  return s;
+}
+
+Mesh Object3D::tessellate() const {
+  try {
+    Mesh m = do_tessellate();
+    return m.is_valid() ? m : Mesh{};
+  } catch (...) {
+    return {};
+  }
+}
+
+Status Group::do_set(std::string_view key, const PropertyValue&) {
+  return Error{"a group has no property '" + std::string(key) + "'"};
+}
+
+}  // namespace ukms

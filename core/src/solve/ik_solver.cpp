@@ -1,0 +1,197 @@
+#include "ukms/solve/ik_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ukms/kinematics/forward.hpp"
+
+namespace ukms {
+namespace {
+
+// Shifts revolute joints by whole turns into their limits where an equivalent angle
+// fits, choosing the turn nearest the reference value.
+void wrap_into_limits(const Chain& chain, JointVector& q, const JointVector* reference) {
+  for (int i = 0; i < q.size(); ++i) {
+    const DhRow& r = chain.row(i);
+    if (r.type != JointType::revolute) continue;
+    const double ref = reference ? (*reference)[i] : 0.0;
+    // Candidates q + k 2pi inside [min, max]; keep the one nearest `ref`.
+    const double k_lo = std::ceil((r.min - 1e-9 - q[i]) / (2 * kPi));
+    const double k_hi = std::floor((r.max + 1e-9 - q[i]) / (2 * kPi));
+    if (k_lo > k_hi) continue;  // no equivalent inside: leave it, it gets flagged
+    if (q[i] >= r.min - 1e-9 && q[i] <= r.max + 1e-9 && !reference) continue;
+    double best = q[i] + k_lo * 2 * kPi;
+    for (double k = k_lo + 1; k <= k_hi; ++k) {
+      const double c = q[i] + k * 2 * kPi;
+      if (std::abs(c - ref) < std::abs(best - ref)) best = c;
+    }
+    q[i] = best;
+  }
+}
+
+void flag_limits(const Chain& chain, IkSolution& s) {
+  s.joints_outside_limits.clear();
+  for (int i = 0; i < s.joints.size(); ++i)
+    if (s.joints[i] < chain.row(i).min - 1e-9 || s.joints[i] > chain.row(i).max + 1e-9)
+      s.joints_outside_limits.push_back(i);
+  if (s.joints_outside_limits.empty()) s.flags &= ~kOutsideLimits;
+  else s.flags |= kOutsideLimits;
+}
+
+// Every equivalent turn of each revolute joint within the limits (at most 64 per solution).
+std::vector<IkSolution> expand_turns(const Chain& chain, const IkSolution& s) {
+  std::vector<IkSolution> out{s};
+  for (int i = 0; i < s.joints.size(); ++i) {
+    const DhRow& r = chain.row(i);
+    if (r.type != JointType::revolute || r.max - r.min <= 2 * kPi) continue;
+    std::vector<IkSolution> next;
+    for (const IkSolution& base : out) {
+      const double q = base.joints[i];
+      const double k_lo = std::ceil((r.min - 1e-9 - q) / (2 * kPi));
+      const double k_hi = std::floor((r.max + 1e-9 - q) / (2 * kPi));
+      for (double k = k_lo; k <= k_hi && next.size() < 64; ++k) {
+        IkSolution c = base;
+        c.joints[i] = q + k * 2 * kPi;
+        next.push_back(std::move(c));
+      }
+      if (k_lo > k_hi) next.push_back(base);
+    }
+    out = std::move(next);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string_view to_string(IkStatus s) {
+  switch (s) {
+    case IkStatus::ok: return "ok";
+    case IkStatus::unreachable: return "unreachable";
+    case IkStatus::singular: return "singular";
+    case IkStatus::no_convergence: return "no_convergence";
+    case IkStatus::invalid_input: return "invalid_input";
+    case IkStatus::unsupported: return "unsupported";
+  }
+  return "?";
+}
+
+std::vector<std::string> flag_names(std::uint32_t flags) {
+  std::vector<std::string> out;
+  if (flags & kWristSingular) out.emplace_back("wrist_singular");
+  if (flags & kShoulderSingular) out.emplace_back("shoulder_singular");
+  if (flags & kElbowSingular) out.emplace_back("elbow_singular");
+  if (flags & kOutsideLimits) out.emplace_back("outside_limits");
+  return out;
+}
+
+double joint_distance(const JointVector& a, const JointVector& b, const std::vector<double>& weights) {
+  double sum = 0.0;
+  for (int i = 0; i < a.size() && i < b.size(); ++i) {
+    const double w = static_cast<std::size_t>(i) < weights.size() ? weights[static_cast<std::size_t>(i)] : 1.0;
+    const double d = a[i] - b[i];
+    sum += w * d * d;
+  }
+  return std::sqrt(sum);
+}
+
+IkSolver::~IkSolver() = default;
+
+std::string_view IkSolver::id() const { return do_id(); }
+std::string_view IkSolver::label() const { return do_label(); }
+SolverKind IkSolver::kind() const { return do_kind(); }
+
+Support IkSolver::supports(const Chain& chain) const {
+  try {
+    return do_supports(chain);
+  } catch (const std::exception& e) {
+    return Support::refused(std::string("solver failed to check the chain: ") + e.what());
+  } catch (...) {
+    return Support::refused("solver failed to check the chain");
+  }
+}
+
+IkResult IkSolver::solve(const Chain& chain, const Pose& base_T_tool, const IkOptions& options) const {
+  auto fail = [](IkStatus status, std::string message) {
+    IkResult r;
+    r.status = status;
+    r.message = std::move(message);
+    return r;
+  };
+  if (!is_finite(base_T_tool)) return fail(IkStatus::invalid_input, "the target pose has a NaN or infinite entry");
+  const Matrix3 R = base_T_tool.linear();
+  if ((R.transpose() * R - Matrix3::Identity()).cwiseAbs().maxCoeff() > 1e-6)
+    return fail(IkStatus::invalid_input, "the target orientation is not a rotation matrix");
+  if (options.seed && (options.seed->size() != chain.dof() || !options.seed->allFinite()))
+    return fail(IkStatus::invalid_input, "the seed must have " + std::to_string(chain.dof()) +
+                                             " finite joint values");
+  if (Support s = supports(chain); !s.yes)
+    return fail(IkStatus::unsupported, "solver '" + std::string(id()) + "' does not serve this chain: " + s.reason);
+
+  IkResult result;
+  try {
+    result = do_solve(chain, base_T_tool, options);
+  } catch (const std::exception& e) {
+    return fail(IkStatus::no_convergence, "solver '" + std::string(id()) + "' failed: " + e.what());
+  } catch (...) {
+    return fail(IkStatus::no_convergence, "solver '" + std::string(id()) + "' failed");
+  }
+
+  const JointVector* reference = options.seed ? &*options.seed : nullptr;
+  std::vector<IkSolution> checked;
+  checked.reserve(result.solutions.size());
+  for (IkSolution& s : result.solutions) {
+    if (s.joints.size() != chain.dof() || !s.joints.allFinite()) continue;
+    wrap_into_limits(chain, s.joints, reference);
+    if (options.verify) {
+      const PoseDistance d = pose_distance(forward_kinematics(chain, s.joints), base_T_tool);
+      s.position_error_mm = d.position_mm;
+      s.orientation_error_rad = d.orientation_rad;
+      // The recomputed indicators win; the solver's branch label stays where the pose
+      // is singular for that indicator (the thesis labels all eight even there).
+      const Configuration c = configuration(chain, s.joints);
+      if (c.arm != 0) s.configuration.arm = c.arm;
+      if (c.elbow != 0) s.configuration.elbow = c.elbow;
+      if (c.wrist != 0) s.configuration.wrist = c.wrist;
+      s.configuration.turns = c.turns;
+    }
+    flag_limits(chain, s);
+    if (options.all_turns) {
+      for (IkSolution& t : expand_turns(chain, s)) {
+        flag_limits(chain, t);
+        t.configuration.turns = configuration(chain, t.joints).turns;
+        checked.push_back(std::move(t));
+      }
+    } else {
+      checked.push_back(std::move(s));
+    }
+  }
+  const std::size_t before_limits = checked.size();
+  if (options.within_limits_only)
+    std::erase_if(checked, [](const IkSolution& s) { return (s.flags & kOutsideLimits) != 0; });
+
+  if (reference && (options.sort_by_seed_distance || options.mode == IkOptions::Mode::nearest)) {
+    std::stable_sort(checked.begin(), checked.end(), [&](const IkSolution& a, const IkSolution& b) {
+      return joint_distance(a.joints, *reference, options.joint_weights) <
+             joint_distance(b.joints, *reference, options.joint_weights);
+    });
+  }
+  if (options.mode == IkOptions::Mode::nearest && checked.size() > 1) {
+    // Nearest within limits if there is one.
+    auto it = std::find_if(checked.begin(), checked.end(),
+                           [](const IkSolution& s) { return (s.flags & kOutsideLimits) == 0; });
+    IkSolution keep = std::move(it == checked.end() ? checked.front() : *it);
+    checked.clear();
+    checked.push_back(std::move(keep));
+  }
+  result.solutions = std::move(checked);
+  if (result.status == IkStatus::ok && result.solutions.empty()) {
+    result.status = IkStatus::unreachable;
+    if (before_limits > 0)
+      result.message = "all " + std::to_string(before_limits) + " solutions are outside the joint limits";
+    else if (result.message.empty())
+      result.message = "no solution";
+  }
+  return result;
+}
+
+}  // namespace ukms

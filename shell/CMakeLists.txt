@@ -1,0 +1,8 @@
+add_subdirectory(cli)
+if(UKMS_BUILD_SHELL)
+  foreach(_part render gui)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_part}/CMakeLists.txt)
+      add_subdirectory(${_part})
+    endif()
+  endforeach()
+endif()

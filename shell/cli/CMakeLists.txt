@@ -1,0 +1,9 @@
+find_package(nlohmann_json 3 REQUIRED)
+# The `ukms` command line (DESIGN.md section 5). One file per command: cmd_<name>.cpp,
+# listed in commands.cpp.
+file(GLOB UKMS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(ukms ${UKMS_CLI_SOURCES})
+target_link_libraries(ukms PRIVATE ukms::core nlohmann_json::nlohmann_json)
+target_include_directories(ukms PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(ukms ukms-plugins)
+install(TARGETS ukms RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
