@@ -206,6 +206,10 @@ Pose Scene::world_T_attachment(NodeId id, int link) const {
   return world * robot->chain().mount_T_base() * frames[static_cast<std::size_t>(link)];
 }
 
+Pose Scene::base_T_node(NodeId robot, NodeId id) const {
+  return world_T_attachment(robot, 0).inverse() * world_T_node(id);
+}
+
 std::string Scene::unique_name(std::string_view base) const {
   std::string candidate(base);
   for (int i = 1; find(candidate); ++i) candidate = std::string(base) + " " + std::to_string(i);

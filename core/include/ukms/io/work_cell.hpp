@@ -30,6 +30,10 @@ struct WorkCell {
 
   const Path* find_path(std::string_view name) const;
   Path* find_path(std::string_view name);
+
+  /// The robot node called `name`; with an empty name, the only robot of the cell.
+  /// The error says which robots exist when the choice is ambiguous or wrong.
+  Expected<NodeId> robot_node(std::string_view name = {}) const;
 };
 
 }  // namespace ukms

@@ -69,6 +69,10 @@ class Scene {
   /// kObjectFrame, else world_T_link for a robot.
   Pose world_T_attachment(NodeId node, int link) const;
 
+  /// Pose of `node` in the base frame (DH frame 0) of `robot`: what targets,
+  /// solvers and exporters work in.
+  Pose base_T_node(NodeId robot, NodeId node) const;
+
   /// `base` if unused, else "base 1", "base 2", ...
   std::string unique_name(std::string_view base) const;
 

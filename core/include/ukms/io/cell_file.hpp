@@ -1,0 +1,38 @@
+#pragma once
+// Work-cell files: YAML (docs/work-cell-format.md) and the thesis' legacy .wld
+// import (Appendix 2). Errors name file, line, column and field; nothing is
+// written on error; saving is atomic.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ukms/base/expected.hpp"
+#include "ukms/io/work_cell.hpp"
+#include "ukms/plugin/registry.hpp"
+
+namespace ukms {
+
+/// Format version written as the top-level `ukms:` key.
+inline constexpr int kWorkCellFormatVersion = 1;
+
+/// Loads a YAML work cell (or a robot-only file in the minimal form of DESIGN.md
+/// section 6). Objects whose type no loaded plugin provides are kept as opaque
+/// placeholders; each such case adds a warning naming the type.
+Expected<WorkCell> load_work_cell(const std::filesystem::path& path, const Registry& registry,
+                                  std::vector<std::string>* warnings = nullptr);
+/// The same from text; `source_name` is used in error messages as the file name.
+Expected<WorkCell> parse_work_cell(std::string_view yaml, std::string_view source_name,
+                                   const Registry& registry, std::vector<std::string>* warnings = nullptr);
+
+/// The YAML text of a cell (what save_work_cell writes).
+std::string work_cell_to_yaml(const WorkCell& cell);
+/// Writes the cell atomically (write_file_atomically).
+Status save_work_cell(const WorkCell& cell, const std::filesystem::path& path);
+
+/// Imports a legacy .wld file (thesis Appendix 2).
+Expected<WorkCell> import_legacy_wld(const std::filesystem::path& path, const Registry& registry,
+                                     std::vector<std::string>* warnings = nullptr);
+
+}  // namespace ukms
