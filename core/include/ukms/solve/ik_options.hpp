@@ -33,6 +33,8 @@ struct IkOptions {
   // Iterative solvers.
   double position_tolerance_mm = 1e-3;
   double orientation_tolerance_rad = 1e-6;
+  /// Wall-clock cap per call (s); +infinity: none, so only the iteration and restart
+  /// budgets end the search and the result depends on random_seed alone.
   double time_budget_s = 0.005;
   int max_iterations = 100;  ///< per attempt
   int max_restarts = 1000;
@@ -41,6 +43,16 @@ struct IkOptions {
   bool position_only = false;
   /// Nearest mode: do not restart away from the seed (path tracking).
   bool stay_on_seed_branch = false;
+  /// Iterative solvers: how many mm of position error weigh as much as 1 rad of
+  /// orientation error (the weighted mode of chains with fewer than six joints, and
+  /// the scaling of every iteration). 0: the chain's own size (sum of |a| and |d|).
+  double orientation_weight_mm = 0.0;
+  /// All mode of iterative solvers: two solutions closer than this weighted joint
+  /// distance (rad or mm, whole turns removed) are the same solution.
+  double distinct_solution_distance = 1e-3;
+  /// All mode of iterative solvers: stop once this many distinct solutions are found
+  /// (redundant chains have infinitely many).
+  int max_solutions = 64;
 };
 
 }  // namespace ukms

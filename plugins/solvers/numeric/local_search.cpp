@@ -1,0 +1,239 @@
+#include "local_search.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+namespace ukms::numeric {
+namespace {
+
+// Damping floor: start, bounds and the factor it moves by after each step.
+constexpr double kFloorStart = 1e-3;
+constexpr double kFloorMin = 1e-12;
+constexpr double kFloorMax = 1e6;
+constexpr double kFloorShrink = 0.1;
+constexpr double kFloorGrow = 10.0;
+// A step that lowers E by less than this fraction counts as no progress; this many
+// in a row (accepted or rejected) mean a local minimum or a limit.
+constexpr double kProgressFraction = 1e-3;
+constexpr int kStallSteps = 6;
+// A joint this close to a limit is "at" it (rad or mm).
+constexpr double kAtLimit = 1e-10;
+
+// Rotation vector of R (axis times angle) and the angle, exact at 0 and at pi.
+double log_rotation(const Matrix3& R, Vector3& out) {
+  const Vector3 v(0.5 * (R(2, 1) - R(1, 2)), 0.5 * (R(0, 2) - R(2, 0)), 0.5 * (R(1, 0) - R(0, 1)));
+  const double s = v.norm();
+  const double c = 0.5 * (R.trace() - 1.0);
+  const double angle = std::atan2(s, c);
+  if (s > 1e-6 || c > 0.0) {
+    out = s > 1e-300 ? Vector3(v * (angle / s)) : Vector3(v);
+    return angle;
+  }
+  // Near pi the antisymmetric part vanishes: take the axis from the symmetric part.
+  const Eigen::AngleAxisd aa(R);
+  out = aa.axis() * aa.angle();
+  return aa.angle();
+}
+
+template <int N>
+class LocalSearch {
+ public:
+  static constexpr int kMax = N == Eigen::Dynamic ? kMaxJoints : N;
+  using Vec = Eigen::Matrix<double, N, 1, Eigen::ColMajor, kMax, 1>;
+  using Jac = Eigen::Matrix<double, 6, N, Eigen::ColMajor, 6, kMax>;
+  using Mat = Eigen::Matrix<double, N, N, Eigen::ColMajor, kMax, kMax>;
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+  explicit LocalSearch(const IkProblem& p) : p_(p), n_(p.dof), inv_length_(1.0 / p.length_scale) {}
+
+  SearchResult run(const JointVector& start, int max_iterations, const Deadline& deadline) {
+    State cur(n_), trial(n_);
+    for (int i = 0; i < n_; ++i) cur.q[i] = p_.place_in_limits(i, start[i]);
+    evaluate(cur);
+    int evaluations = 1;
+    SearchEnd end = SearchEnd::iteration_limit;
+    double floor = kFloorStart;
+    int no_progress = 0;
+    while (true) {
+      if (converged(cur)) {
+        end = SearchEnd::converged;
+        break;
+      }
+      if (evaluations >= max_iterations) break;
+      if (deadline.passed()) {
+        end = SearchEnd::deadline;
+        break;
+      }
+      if (!step(cur, floor, trial.q)) {
+        end = SearchEnd::stalled;
+        break;
+      }
+      evaluate(trial);
+      ++evaluations;
+      const bool finite = std::isfinite(trial.cost) && trial.J.allFinite();
+      if (finite && trial.cost < cur.cost) {
+        no_progress = trial.cost > (1.0 - kProgressFraction) * cur.cost ? no_progress + 1 : 0;
+        std::swap(cur, trial);
+        floor = std::max(floor * kFloorShrink, kFloorMin);
+      } else {
+        ++no_progress;
+        floor *= kFloorGrow;
+      }
+      if (no_progress >= kStallSteps || floor > kFloorMax) {
+        end = SearchEnd::stalled;
+        break;
+      }
+    }
+    SearchResult r;
+    r.q = cur.q;
+    r.end = end;
+    r.iterations = evaluations;
+    r.position_error_mm = cur.position_error_mm;
+    r.orientation_error_rad = p_.orientation_weight > 0.0 ? cur.orientation_error_rad : 0.0;
+    r.cost = cur.cost;
+    return r;
+  }
+
+ private:
+  struct State {
+    explicit State(int n) : q(n), J(6, n) {}
+    Vec q;
+    Jac J;  ///< normalised: rows scaled like e, columns by the joints' step scales
+    Vec6 e;
+    double cost = 0.0;
+    double position_error_mm = 0.0;
+    double orientation_error_rad = 0.0;
+  };
+
+  bool converged(const State& s) const {
+    return s.position_error_mm <= p_.position_tolerance_mm &&
+           (p_.orientation_weight == 0.0 || s.orientation_error_rad <= p_.orientation_tolerance_rad);
+  }
+
+  // Tool pose, normalised error and normalised geometric Jacobian at s.q in one pass
+  // over the DH rows (the running frame's axes, no 4x4 products).
+  void evaluate(State& s) const {
+    Vector3 x = Vector3::UnitX(), y = Vector3::UnitY(), z = Vector3::UnitZ(), o = Vector3::Zero();
+    Eigen::Matrix<double, 3, N, Eigen::ColMajor, 3, kMax> axes(3, n_), origins(3, n_);
+    for (int i = 0; i < n_; ++i) {
+      const ProblemJoint& j = p_.joints[static_cast<std::size_t>(i)];
+      axes.col(i) = z;
+      origins.col(i) = o;
+      const double theta = j.revolute ? j.theta + s.q[i] : j.theta;
+      const double d = j.revolute ? j.d : j.d + s.q[i];
+      const double ct = std::cos(theta), st = std::sin(theta);
+      const Vector3 x_new = ct * x + st * y;
+      const Vector3 y_rot = ct * y - st * x;
+      o += d * z + j.a * x_new;
+      const Vector3 z_old = z;
+      x = x_new;
+      y = j.cos_alpha * y_rot + j.sin_alpha * z_old;
+      z = j.cos_alpha * z_old - j.sin_alpha * y_rot;
+    }
+    Matrix3 R;
+    R.col(0) = x;
+    R.col(1) = y;
+    R.col(2) = z;
+    const Vector3 tool = o + R * p_.flange_p_tool;
+    const Matrix3 R_tool = R * p_.flange_R_tool;
+
+    const double w = p_.orientation_weight;
+    for (int i = 0; i < n_; ++i) {
+      const ProblemJoint& j = p_.joints[static_cast<std::size_t>(i)];
+      const Vector3 zi = axes.col(i);
+      if (j.revolute) {
+        s.J.template block<3, 1>(0, i) = zi.cross(tool - origins.col(i)) * inv_length_;
+        s.J.template block<3, 1>(3, i) = zi * w;
+      } else {
+        s.J.template block<3, 1>(0, i) = zi * (inv_length_ * j.step_scale);
+        s.J.template block<3, 1>(3, i).setZero();
+      }
+    }
+    const Vector3 dp = p_.target_p - tool;
+    Vector3 rot;
+    s.orientation_error_rad = log_rotation(p_.target_R * R_tool.transpose(), rot);
+    s.position_error_mm = dp.norm();
+    s.e.template head<3>() = dp * inv_length_;
+    s.e.template tail<3>() = rot * w;
+    s.cost = 0.5 * s.e.squaredNorm();
+  }
+
+  bool fits_by_turn(int i, double v) const {
+    const ProblemJoint& j = p_.joints[static_cast<std::size_t>(i)];
+    if (p_.inside(i, v)) return true;
+    if (!j.revolute) return false;
+    return p_.inside(i, p_.place_in_limits(i, v));
+  }
+
+  // The next iterate from s, or false when no joint can move (all frozen at limits).
+  bool step(const State& s, double floor, Vec& q_next) const {
+    Mat A = s.J.transpose() * s.J;
+    const Vec g = s.J.transpose() * s.e;
+    A.diagonal().array() += s.cost + floor;
+    Vec delta = A.llt().solve(g);
+
+    // Freeze joints at a limit that the step pushes outwards, then solve again.
+    bool frozen[kMaxJoints] = {};
+    int n_frozen = 0;
+    for (int i = 0; i < n_; ++i) {
+      const ProblemJoint& j = p_.joints[static_cast<std::size_t>(i)];
+      const double dq = delta[i] * j.step_scale;
+      const double q = s.q[i];
+      const bool at_min = q <= j.min + kAtLimit && dq < 0.0;
+      const bool at_max = q >= j.max - kAtLimit && dq > 0.0;
+      if ((at_min || at_max) && !fits_by_turn(i, q + dq)) {
+        frozen[i] = true;
+        ++n_frozen;
+      }
+    }
+    if (n_frozen == n_) return false;
+    if (n_frozen > 0) {
+      Vec g_free = g;
+      for (int i = 0; i < n_; ++i) {
+        if (!frozen[i]) continue;
+        A.row(i).setZero();
+        A.col(i).setZero();
+        A(i, i) = 1.0;
+        g_free[i] = 0.0;
+      }
+      delta = A.llt().solve(g_free);
+    }
+
+    // Shorten the step so that no other joint passes a limit it cannot turn past.
+    double fraction = 1.0;
+    for (int i = 0; i < n_; ++i) {
+      if (frozen[i]) continue;
+      const ProblemJoint& j = p_.joints[static_cast<std::size_t>(i)];
+      const double dq = delta[i] * j.step_scale;
+      const double v = s.q[i] + dq;
+      if (fits_by_turn(i, v)) continue;
+      const double bound = v < j.min ? j.min : j.max;
+      fraction = std::min(fraction, std::max(0.0, (bound - s.q[i]) / dq));
+    }
+    q_next = s.q;
+    for (int i = 0; i < n_; ++i) {
+      if (frozen[i]) continue;
+      const double dq = delta[i] * p_.joints[static_cast<std::size_t>(i)].step_scale;
+      q_next[i] = p_.place_in_limits(i, s.q[i] + fraction * dq);
+    }
+    return q_next.allFinite();
+  }
+
+  const IkProblem& p_;
+  const int n_;
+  const double inv_length_;
+};
+
+}  // namespace
+
+SearchResult local_search(const IkProblem& problem, const JointVector& start, int max_iterations,
+                          const Deadline& deadline) {
+  // Fixed sizes for the common arms: the 6x6 and 7x7 solves are then unrolled.
+  switch (problem.dof) {
+    case 6: return LocalSearch<6>(problem).run(start, max_iterations, deadline);
+    case 7: return LocalSearch<7>(problem).run(start, max_iterations, deadline);
+    default: return LocalSearch<Eigen::Dynamic>(problem).run(start, max_iterations, deadline);
+  }
+}
+
+}  // namespace ukms::numeric
