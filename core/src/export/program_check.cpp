@@ -1,0 +1,41 @@
+#include "ukms/export/program_check.hpp"
+
+#include "ukms/kinematics/configuration.hpp"
+#include "ukms/kinematics/forward.hpp"
+#include "ukms/export/number_format.hpp"
+
+namespace ukms {
+
+Chain program_chain(const Program& program) { return program.chain.with_tool(program.flange_T_tool); }
+
+Status check_solutions(const Program& program, double tolerance_mm, double tolerance_rad) {
+  const Chain chain = program_chain(program);
+  auto check = [&](std::size_t i, const std::string& name, const JointVector& q,
+                   const Pose& pose) -> Status {
+    const PoseDistance d = pose_distance(forward_kinematics(chain, q), pose);
+    if (d.position_mm <= tolerance_mm && d.orientation_rad <= tolerance_rad) return Status::ok();
+    return Error{"move " + std::to_string(i + 1) + " ('" + name +
+                 "'): the joint solution does not reach the target (" + fixed(d.position_mm, 3) +
+                 " mm, " + fixed(rad_to_deg(d.orientation_rad), 4) + " deg away)"};
+  };
+  for (std::size_t i = 0; i < program.moves.size(); ++i) {
+    const ProgramMove& m = program.moves[i];
+    if (Status s = check(i, m.target_name, m.joints, m.base_T_target); !s) return s;
+    if (m.type == MoveType::circular && m.base_T_via && m.via_joints) {
+      if (m.via_joints->size() != chain.dof())
+        return Error{"move " + std::to_string(i + 1) + " ('" + m.target_name +
+                     "'): the via point has the wrong number of joint values"};
+      if (Status s = check(i, m.via_name, *m.via_joints, *m.base_T_via); !s) return s;
+    }
+  }
+  return Status::ok();
+}
+
+Status check_six_axis_arm(const Program& program, std::string_view vendor) {
+  if (program.chain.dof() == 6 && has_arm_elbow_wrist(program.chain)) return Status::ok();
+  return Error{"the " + std::string(vendor) + " exporter writes six-axis arms with six revolute joints; robot '" +
+               program.robot_name + "' has " + std::to_string(program.chain.dof()) + " joints" +
+               (program.chain.dof() >= 6 ? " (not all revolute)" : "")};
+}
+
+}  // namespace ukms
