@@ -1,5 +1,5 @@
 # ukms_add_plugin(<target> SOURCES <src>... [LIBRARIES <lib>...]
-#                 [OUTPUT_DIRECTORY <dir>] [INSTALL_DESTINATION <dir>])
+#                 [OUTPUT_DIRECTORY <dir>] [INSTALL_DESTINATION <dir>] [NO_INSTALL])
 #
 # Builds a UKMS plugin the way the host expects it (DESIGN.md section 4):
 # a MODULE library without the "lib" prefix, hidden visibility (only the two
@@ -7,10 +7,11 @@
 # build instead of the load, and linked against ukms::core only.
 # The output goes to OUTPUT_DIRECTORY, else UKMS_PLUGIN_OUTPUT_DIR, else
 # <build>/plugins: point `ukms --plugin-path` there to run without installing.
+# NO_INSTALL: no install rule (test fixtures, plugins used only from the build tree).
 include_guard(GLOBAL)
 
 function(ukms_add_plugin target)
-  cmake_parse_arguments(ARG "" "OUTPUT_DIRECTORY;INSTALL_DESTINATION" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "NO_INSTALL" "OUTPUT_DIRECTORY;INSTALL_DESTINATION" "SOURCES;LIBRARIES" ${ARGN})
   if(NOT ARG_SOURCES)
     message(FATAL_ERROR "ukms_add_plugin(${target}): SOURCES is required")
   endif()
@@ -30,7 +31,9 @@ function(ukms_add_plugin target)
     VISIBILITY_INLINES_HIDDEN ON
     LIBRARY_OUTPUT_DIRECTORY ${_out})
   target_link_options(${target} PRIVATE -Wl,-z,defs -Wl,--exclude-libs,ALL)
-  if(ARG_INSTALL_DESTINATION)
+  if(ARG_NO_INSTALL)
+    # no install rule
+  elseif(ARG_INSTALL_DESTINATION)
     install(TARGETS ${target} LIBRARY DESTINATION ${ARG_INSTALL_DESTINATION})
   elseif(UKMS_INSTALL_PLUGIN_DIR)
     install(TARGETS ${target} LIBRARY DESTINATION ${UKMS_INSTALL_PLUGIN_DIR})

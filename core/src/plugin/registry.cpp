@@ -1,7 +1,10 @@
 #include "ukms/plugin/registry.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
+#include <cxxabi.h>
+#include <fstream>
 #include <system_error>
 #include <vector>  // before boost/dll (Boost 1.74 misses it with std::filesystem)
 
@@ -68,6 +71,50 @@ std::string copy_c_string(const char* s, std::size_t max = 1024) {
   return std::string(s, n);
 }
 
+// A plugin must be an ELF shared object; anything else is refused before dlopen,
+// with a reason a user can act on. Empty when the file looks loadable.
+std::string check_elf_shared_object(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  unsigned char header[18] = {};
+  in.read(reinterpret_cast<char*>(header), sizeof header);
+  if (in.gcount() < static_cast<std::streamsize>(sizeof header) || header[0] != 0x7f ||
+      header[1] != 'E' || header[2] != 'L' || header[3] != 'F')
+    return "not a shared library: the file does not start with the ELF magic (a text file, "
+           "a script, or a truncated download?)";
+  const bool little_endian = header[5] == 1;
+  const unsigned type = little_endian ? header[16] | (header[17] << 8) : (header[16] << 8) | header[17];
+  constexpr unsigned kSharedObject = 3;  // ET_DYN
+  if (type != kSharedObject)
+    return "not a shared library: an ELF file of type " + std::to_string(type) +
+           " (an object file or an executable; plugins are MODULE libraries)";
+  return {};
+}
+
+// Boost wraps the loader's text as "...load() failed (dlerror system message: TEXT):
+// <errno text>"; the user needs TEXT, with C++ symbol names demangled and a hint.
+std::string describe_load_failure(const std::string& what) {
+  std::string text = what;
+  const std::string marker = "dlerror system message: ";
+  if (auto b = what.find(marker); b != std::string::npos) {
+    const auto e = what.rfind("): ");
+    text = what.substr(b + marker.size(), e != std::string::npos && e > b ? e - b - marker.size()
+                                                                          : std::string::npos);
+  }
+  const std::string undefined = "undefined symbol: ";
+  if (auto u = text.find(undefined); u != std::string::npos) {
+    const std::size_t start = u + undefined.size();
+    std::size_t end = start;
+    while (end < text.size() && !std::isspace(static_cast<unsigned char>(text[end])) && text[end] != ',') ++end;
+    const std::string symbol = text.substr(start, end - start);
+    int status = 0;
+    char* plain = abi::__cxa_demangle(symbol.c_str(), nullptr, nullptr, &status);
+    if (status == 0 && plain) text.insert(end, " (" + std::string(plain) + ")");
+    std::free(plain);
+    text += "; link the plugin with -Wl,-z,defs (ukms_add_plugin does) to find this at build time";
+  }
+  return text;
+}
+
 }  // namespace
 
 std::string_view to_string(PluginState s) {
@@ -120,6 +167,10 @@ PluginRecord& Registry::commit(PluginRecord record, PluginRegistrar& staged, std
       record.reason = "exporter '" + std::string(e->id()) + "' is already provided by plugin '" + owner + "'";
     }
   if (clashed) {
+    // The staged objects are plugin code: destroy them while `lib` still holds it.
+    staged.object_types().clear();
+    staged.solvers().clear();
+    staged.exporters().clear();
     record.state = PluginState::failed;
     records_.push_back(std::move(record));
     return records_.back();
@@ -174,12 +225,15 @@ const PluginRecord& Registry::load(const fs::path& file) {
     if (r.state == PluginState::loaded && r.path == record.path)
       return finish(PluginState::shadowed, "the same file is already loaded");
 
+  if (std::string why = check_elf_shared_object(record.path); !why.empty())
+    return finish(PluginState::rejected, std::move(why));
+
   auto lib = std::make_shared<Library>();
   try {
     // rtld_now: unresolved symbols fail here, not at the first call.
     lib->library.load(record.path, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
   } catch (const std::exception& e) {
-    return finish(PluginState::failed, std::string("cannot load: ") + e.what());
+    return finish(PluginState::failed, "cannot load: " + describe_load_failure(e.what()));
   }
   if (!lib->library.has("ukms_plugin_info_v1"))
     return finish(PluginState::rejected, "not a UKMS plugin: no ukms_plugin_info_v1 symbol");
@@ -196,12 +250,13 @@ const PluginRecord& Registry::load(const fs::path& file) {
                   "built for a newer plugin ABI (" + std::to_string(info->abi_major) + "." +
                       std::to_string(info->abi_minor) + ") than this host (" +
                       std::to_string(UKMS_ABI_MAJOR) + "." + std::to_string(UKMS_ABI_MINOR) + ")");
-  if (std::string why = describe_toolchain_mismatch(info->toolchain, current_toolchain()); !why.empty())
-    return finish(PluginState::rejected,
-                  "toolchain mismatch: " + why + "; rebuild the plugin with the host's compiler settings");
+  // Same ABI major: the layout of the info is known, so the id names the culprit.
   record.id = copy_c_string(info->id, 129);
   record.version = copy_c_string(info->version);
   record.description = copy_c_string(info->description);
+  if (std::string why = describe_toolchain_mismatch(info->toolchain, current_toolchain()); !why.empty())
+    return finish(PluginState::rejected,
+                  "toolchain mismatch: " + why + "; rebuild the plugin with the host's compiler settings");
   if (!valid_id(record.id))
     return finish(PluginState::rejected, "plugin id '" + record.id + "' is empty or has characters "
                                          "other than letters, digits, '.', '_' and '-'");
