@@ -1,0 +1,228 @@
+#include "render/geometry_cache.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ukms::render {
+
+void to_rgba8(const Colour& c, std::uint8_t out[4]) {
+  auto byte = [](float v) {
+    return static_cast<std::uint8_t>(std::lround(std::clamp(std::isfinite(v) ? v : 0.f, 0.f, 1.f) * 255.f));
+  };
+  out[0] = byte(c.r);
+  out[1] = byte(c.g);
+  out[2] = byte(c.b);
+  out[3] = byte(c.a);
+}
+
+namespace {
+
+bool visible_with_ancestors(const Scene& scene, NodeId n) {
+  for (; n != kRootNode; n = scene.parent(n))
+    if (!scene.object(n).visible()) return false;
+  return true;
+}
+
+}  // namespace
+
+void GeometryCache::clear() {
+  meshes_.clear();
+  slots_.clear();
+  slot_index_.clear();
+  vertices_.clear();
+  indices_.clear();
+  line_vertices_.clear();
+}
+
+const ObjectSlot* GeometryCache::slot(NodeId node) const {
+  auto it = slot_index_.find(node);
+  return it == slot_index_.end() ? nullptr : &slots_[it->second];
+}
+
+void GeometryCache::write_slot(const ObjectSlot& s, const Mesh& mesh, const Colour& colour) {
+  const Eigen::Matrix4d& M = s.world_T_object;
+  const Eigen::Matrix3d R = M.block<3, 3>(0, 0);
+  std::uint8_t rgba[4];
+  to_rgba8(colour, rgba);
+  for (std::uint32_t v = 0; v < s.vertex_count; ++v) {
+    const std::size_t k = std::size_t(v) * 3;
+    const Eigen::Vector3d p = (M * Eigen::Vector4d(mesh.positions[k], mesh.positions[k + 1],
+                                                   mesh.positions[k + 2], 1.0)).head<3>();
+    Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
+    if (k + 2 < mesh.normals.size())
+      n = R * Eigen::Vector3d(mesh.normals[k], mesh.normals[k + 1], mesh.normals[k + 2]);
+    MeshVertex& out = vertices_[s.first_vertex + v];
+    for (int i = 0; i < 3; ++i) {
+      out.position[i] = static_cast<float>(p[i]);
+      out.normal[i] = static_cast<float>(n[i]);
+    }
+    std::copy_n(rgba, 4, out.rgba);
+  }
+  for (std::uint32_t i = 0; i < s.index_count; ++i)
+    indices_[s.first_index + i] = s.first_vertex + mesh.triangles[i];
+  // Lines are drawn a little darker than the surfaces so edges read on any colour.
+  const Colour dark{colour.r * 0.45f, colour.g * 0.45f, colour.b * 0.45f, 1.0f};
+  std::uint8_t line_rgba[4];
+  to_rgba8(dark, line_rgba);
+  for (std::uint32_t v = 0; v < s.line_vertex_count; ++v) {
+    const std::size_t k = std::size_t(v) * 3;
+    const Eigen::Vector3d p = (M * Eigen::Vector4d(mesh.line_positions[k], mesh.line_positions[k + 1],
+                                                   mesh.line_positions[k + 2], 1.0)).head<3>();
+    LineVertex& out = line_vertices_[s.first_line_vertex + v];
+    for (int i = 0; i < 3; ++i) out.position[i] = static_cast<float>(p[i]);
+    std::copy_n(line_rgba, 4, out.rgba);
+  }
+}
+
+CacheUpdate GeometryCache::sync(const Scene& scene) {
+  CacheUpdate update;
+  const std::vector<NodeId> order = scene.preorder();
+
+  // Pass 1: which nodes draw, their meshes and poses; does the layout still fit?
+  struct Entry {
+    NodeId node;
+    const Mesh* mesh;
+    std::uint64_t revision;
+    Eigen::Matrix4d world;
+    bool retessellated;
+  };
+  std::vector<Entry> entries;
+  entries.reserve(order.size());
+  for (NodeId n : order) {
+    if (!visible_with_ancestors(scene, n)) continue;
+    const Object3D& obj = scene.object(n);
+    CachedMesh& cached = meshes_[n];
+    // Revisions are per object: a replaced object (Scene::replace_object) restarts
+    // at 1, so the object's address is part of the key.
+    const bool fresh = cached.revision != obj.revision() || cached.object != &obj;
+    if (fresh) {
+      cached.mesh = obj.tessellate();
+      cached.object = &obj;
+      cached.revision = obj.revision();
+      ++update.objects_tessellated;
+    }
+    if (cached.mesh.empty()) continue;
+    entries.push_back({n, &cached.mesh, obj.revision(), scene.world_T_node(n).matrix(), fresh});
+  }
+
+  bool layout = entries.size() != slots_.size();
+  for (std::size_t i = 0; !layout && i < entries.size(); ++i) {
+    const ObjectSlot& s = slots_[i];
+    const Mesh& m = *entries[i].mesh;
+    layout = s.node != entries[i].node || s.vertex_count != m.vertex_count() ||
+             s.index_count != m.triangles.size() || s.line_vertex_count != m.line_positions.size() / 3;
+  }
+
+  if (layout) {
+    update.layout_changed = true;
+    slots_.clear();
+    slot_index_.clear();
+    std::uint32_t nv = 0, ni = 0, nl = 0;
+    for (const Entry& e : entries) {
+      ObjectSlot s;
+      s.node = e.node;
+      s.first_vertex = nv;
+      s.vertex_count = static_cast<std::uint32_t>(e.mesh->vertex_count());
+      s.first_index = ni;
+      s.index_count = static_cast<std::uint32_t>(e.mesh->triangles.size());
+      s.first_line_vertex = nl;
+      s.line_vertex_count = static_cast<std::uint32_t>(e.mesh->line_positions.size() / 3);
+      nv += s.vertex_count;
+      ni += s.index_count;
+      nl += s.line_vertex_count;
+      slot_index_[e.node] = slots_.size();
+      slots_.push_back(s);
+    }
+    vertices_.resize(nv);
+    indices_.resize(ni);
+    line_vertices_.resize(nl);
+  }
+
+  // Pass 2: rewrite what moved or changed.
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    ObjectSlot& s = slots_[i];
+    const Entry& e = entries[i];
+    if (!layout && s.revision == e.revision && s.world_T_object == e.world && !e.retessellated) continue;
+    s.revision = e.revision;
+    s.world_T_object = e.world;
+    write_slot(s, *e.mesh, scene.object(e.node).colour());
+    s.bounds.setEmpty();
+    for (std::uint32_t v = 0; v < s.vertex_count; ++v)
+      s.bounds.extend(Eigen::Vector3f(vertices_[s.first_vertex + v].position).cast<double>());
+    for (std::uint32_t v = 0; v < s.line_vertex_count; ++v)
+      s.bounds.extend(Eigen::Vector3f(line_vertices_[s.first_line_vertex + v].position).cast<double>());
+    update.vertices.include(s.first_vertex, s.first_vertex + s.vertex_count);
+    update.indices.include(s.first_index, s.first_index + s.index_count);
+    update.line_vertices.include(s.first_line_vertex, s.first_line_vertex + s.line_vertex_count);
+  }
+
+  // Forget meshes of nodes that are gone.
+  if (meshes_.size() > order.size() + 16) {
+    std::unordered_map<NodeId, CachedMesh> kept;
+    for (NodeId n : order)
+      if (auto it = meshes_.find(n); it != meshes_.end()) kept.emplace(n, std::move(it->second));
+    meshes_ = std::move(kept);
+  }
+  return update;
+}
+
+Eigen::AlignedBox3d GeometryCache::bounds() const {
+  Eigen::AlignedBox3d b;
+  for (const ObjectSlot& s : slots_)
+    if (!s.bounds.isEmpty()) b.extend(s.bounds);
+  return b;
+}
+
+namespace {
+
+bool ray_hits_box(const Ray& ray, const Eigen::AlignedBox3d& box) {
+  double t0 = 0, t1 = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    const double inv = 1.0 / ray.direction[a];
+    double tn = (box.min()[a] - ray.origin[a]) * inv, tf = (box.max()[a] - ray.origin[a]) * inv;
+    if (tn > tf) std::swap(tn, tf);
+    t0 = std::max(t0, std::isnan(tn) ? t0 : tn);
+    t1 = std::min(t1, std::isnan(tf) ? t1 : tf);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// Moller-Trumbore; both faces count.
+std::optional<double> ray_triangle(const Ray& ray, const Vector3& a, const Vector3& b, const Vector3& c) {
+  const Vector3 e1 = b - a, e2 = c - a;
+  const Vector3 p = ray.direction.cross(e2);
+  const double det = e1.dot(p);
+  if (std::abs(det) < 1e-12) return std::nullopt;
+  const double inv = 1.0 / det;
+  const Vector3 s = ray.origin - a;
+  const double u = s.dot(p) * inv;
+  if (u < 0 || u > 1) return std::nullopt;
+  const Vector3 q = s.cross(e1);
+  const double v = ray.direction.dot(q) * inv;
+  if (v < 0 || u + v > 1) return std::nullopt;
+  const double t = e2.dot(q) * inv;
+  return t > 0 ? std::optional<double>(t) : std::nullopt;
+}
+
+}  // namespace
+
+std::optional<PickHit> GeometryCache::pick(const Ray& ray) const {
+  std::optional<PickHit> best;
+  auto position = [&](std::uint32_t i) {
+    return Eigen::Vector3f(vertices_[i].position).cast<double>().eval();
+  };
+  for (const ObjectSlot& s : slots_) {
+    if (s.index_count == 0 || !ray_hits_box(ray, s.bounds)) continue;
+    for (std::uint32_t i = 0; i + 2 < s.index_count; i += 3) {
+      const std::uint32_t* tri = &indices_[s.first_index + i];
+      auto t = ray_triangle(ray, position(tri[0]), position(tri[1]), position(tri[2]));
+      if (t && (!best || *t < best->distance))
+        best = PickHit{s.node, *t, ray.origin + ray.direction * *t};
+    }
+  }
+  return best;
+}
+
+}  // namespace ukms::render

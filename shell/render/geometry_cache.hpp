@@ -1,0 +1,106 @@
+#pragma once
+// The scene's tessellated geometry in world coordinates, batched into one vertex
+// array and one index array so that the whole cell is drawn with one call (a draw
+// call costs ~9 us on llvmpipe: one per object cannot reach 10,000 objects at 60 Hz).
+// GL-free: the renderer uploads what sync() reports as changed; picking uses the
+// same arrays. Not thread-safe.
+
+#include <cstdint>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "render/camera.hpp"
+#include "ukms/scene/scene.hpp"
+
+namespace ukms::render {
+
+struct MeshVertex {
+  float position[3];   ///< world, mm
+  float normal[3];     ///< world, unit
+  std::uint8_t rgba[4];
+};
+struct LineVertex {
+  float position[3];   ///< world, mm
+  std::uint8_t rgba[4];
+};
+
+/// Where one node's geometry sits in the batch.
+struct ObjectSlot {
+  NodeId node = kRootNode;
+  std::uint64_t revision = 0;
+  Eigen::Matrix4d world_T_object = Eigen::Matrix4d::Identity();
+  std::uint32_t first_vertex = 0, vertex_count = 0;
+  std::uint32_t first_index = 0, index_count = 0;
+  std::uint32_t first_line_vertex = 0, line_vertex_count = 0;
+  Eigen::AlignedBox3d bounds;  ///< world; empty for no geometry
+};
+
+/// A half-open range of elements to upload again.
+struct DirtyRange {
+  std::uint32_t begin = 0, end = 0;
+  bool empty() const { return end <= begin; }
+  void include(std::uint32_t b, std::uint32_t e) {
+    if (e <= b) return;
+    if (empty()) { begin = b; end = e; return; }
+    begin = std::min(begin, b);
+    end = std::max(end, e);
+  }
+};
+
+struct CacheUpdate {
+  bool layout_changed = false;  ///< sizes changed: upload everything
+  DirtyRange vertices, indices, line_vertices;
+  std::size_t objects_tessellated = 0;
+};
+
+struct PickHit {
+  NodeId node = kRootNode;
+  double distance = 0;  ///< along the ray, mm
+  Vector3 point;        ///< world, mm
+};
+
+class GeometryCache {
+ public:
+  /// Brings the batch up to date: re-tessellates objects whose revision changed,
+  /// moves the vertices of objects whose world pose changed, rebuilds the layout
+  /// when nodes were added or removed or a mesh changed size. Hidden objects and
+  /// objects under hidden groups have no geometry.
+  CacheUpdate sync(const Scene& scene);
+  /// Forgets everything. Call when the document is replaced (open, undo): a new
+  /// object may reuse a node id, an address and a revision number.
+  void clear();
+
+  const std::vector<MeshVertex>& vertices() const { return vertices_; }
+  const std::vector<std::uint32_t>& indices() const { return indices_; }
+  const std::vector<LineVertex>& line_vertices() const { return line_vertices_; }
+  const std::vector<ObjectSlot>& slots() const { return slots_; }
+  const ObjectSlot* slot(NodeId node) const;
+
+  /// World bounds of everything drawn (empty when nothing is).
+  Eigen::AlignedBox3d bounds() const;
+  /// The nearest triangle hit along the ray, or nullopt.
+  std::optional<PickHit> pick(const Ray& ray) const;
+
+ private:
+  struct CachedMesh {
+    const Object3D* object = nullptr;
+    std::uint64_t revision = 0;
+    Mesh mesh;
+  };
+  void write_slot(const ObjectSlot& slot, const Mesh& mesh, const Colour& colour);
+
+  std::unordered_map<NodeId, CachedMesh> meshes_;
+  std::vector<ObjectSlot> slots_;
+  std::unordered_map<NodeId, std::size_t> slot_index_;
+  std::vector<MeshVertex> vertices_;
+  std::vector<std::uint32_t> indices_;
+  std::vector<LineVertex> line_vertices_;
+};
+
+/// Colour to 8-bit RGBA, clamped.
+void to_rgba8(const Colour& c, std::uint8_t out[4]);
+
+}  // namespace ukms::render

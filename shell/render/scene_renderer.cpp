@@ -1,0 +1,339 @@
+#include "render/scene_renderer.hpp"
+
+#include <cstring>
+#include <string>
+
+#include "render/gl_api.hpp"
+
+namespace ukms::render {
+namespace {
+
+constexpr unsigned kPosition = 0, kNormal = 1, kColour = 2;
+
+constexpr const char* kMeshVertex = R"(#version 330 core
+uniform mat4 u_view_proj;
+in vec3 a_position;
+in vec3 a_normal;
+in vec4 a_colour;
+out vec3 v_position;
+out vec3 v_normal;
+out vec4 v_colour;
+void main() {
+  v_position = a_position;
+  v_normal = a_normal;
+  v_colour = a_colour;
+  gl_Position = u_view_proj * vec4(a_position, 1.0);
+}
+)";
+
+// A key light over the viewer's shoulder plus a head light: every standard view
+// reads well, and faces pointing away are lit as if seen from the front.
+constexpr const char* kMeshFragment = R"(#version 330 core
+uniform vec3 u_eye;
+uniform vec3 u_view_dir;
+uniform vec3 u_key_light;
+uniform vec4 u_tint;
+in vec3 v_position;
+in vec3 v_normal;
+in vec4 v_colour;
+out vec4 frag_colour;
+void main() {
+  vec3 n = normalize(v_normal);
+  vec3 v = u_view_dir;
+  if (u_eye != vec3(0.0)) v = normalize(u_eye - v_position);
+  if (dot(n, v) < 0.0) n = -n;
+  vec3 l = normalize(u_key_light);
+  float key = max(dot(n, l), 0.0);
+  float head = max(dot(n, v), 0.0);
+  float spec = pow(max(dot(n, normalize(l + v)), 0.0), 48.0) * 0.22;
+  vec3 base = mix(v_colour.rgb, u_tint.rgb, u_tint.a);
+  frag_colour = vec4(base * (0.26 + 0.46 * key + 0.32 * head) + vec3(spec), 1.0);
+}
+)";
+
+constexpr const char* kLineVertex = R"(#version 330 core
+uniform mat4 u_view_proj;
+in vec3 a_position;
+in vec4 a_colour;
+out vec4 v_colour;
+void main() {
+  v_colour = a_colour;
+  gl_Position = u_view_proj * vec4(a_position, 1.0);
+}
+)";
+
+constexpr const char* kLineFragment = R"(#version 330 core
+uniform vec4 u_override;
+in vec4 v_colour;
+out vec4 frag_colour;
+void main() { frag_colour = mix(v_colour, u_override, u_override.a); }
+)";
+
+// A full-screen triangle from gl_VertexID: no buffers needed.
+constexpr const char* kBackgroundVertex = R"(#version 330 core
+out float v_height;
+void main() {
+  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;
+  v_height = p.y * 0.5 + 0.5;
+  gl_Position = vec4(p, 0.999, 1.0);
+}
+)";
+
+constexpr const char* kBackgroundFragment = R"(#version 330 core
+uniform vec3 u_top;
+uniform vec3 u_bottom;
+in float v_height;
+out vec4 frag_colour;
+void main() { frag_colour = vec4(mix(u_bottom, u_top, clamp(v_height, 0.0, 1.0)), 1.0); }
+)";
+
+void set_matrix(const ShaderProgram& p, const char* name, const Eigen::Matrix4d& m) {
+  const Eigen::Matrix4f f = m.cast<float>();
+  glUniformMatrix4fv(p.uniform(name), 1, GL_FALSE, f.data());  // column-major, as GL wants
+}
+
+void set_vec3(const ShaderProgram& p, const char* name, const Vector3& v) {
+  glUniform3f(p.uniform(name), float(v.x()), float(v.y()), float(v.z()));
+}
+
+void line_attributes() {
+  glEnableVertexAttribArray(kPosition);
+  glVertexAttribPointer(kPosition, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex),
+                        reinterpret_cast<void*>(offsetof(LineVertex, position)));
+  glEnableVertexAttribArray(kColour);
+  glVertexAttribPointer(kColour, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(LineVertex),
+                        reinterpret_cast<void*>(offsetof(LineVertex, rgba)));
+}
+
+}  // namespace
+
+SceneRenderer::SceneRenderer() = default;
+
+SceneRenderer::~SceneRenderer() {
+  if (!initialised()) return;
+  const GLuint buffers[] = {mesh_vbo_, mesh_ebo_, scene_line_vbo_, overlay_vbo_};
+  glDeleteBuffers(4, buffers);
+  const GLuint arrays[] = {mesh_vao_, scene_line_vao_, overlay_vao_, background_vao_};
+  glDeleteVertexArrays(4, arrays);
+}
+
+Status SceneRenderer::init() {
+  GLint major = 0, minor = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  const char* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  if (!version) return Error{"no current OpenGL context (glGetString(GL_VERSION) is null)"};
+  if (major * 10 + minor < 33)
+    return Error{std::string("OpenGL 3.3 or newer is needed, the context offers ") + version};
+
+  auto mesh = ShaderProgram::create(kMeshVertex, kMeshFragment,
+                                    {{kPosition, "a_position"}, {kNormal, "a_normal"}, {kColour, "a_colour"}});
+  if (!mesh) return mesh.error();
+  auto line = ShaderProgram::create(kLineVertex, kLineFragment, {{kPosition, "a_position"}, {kColour, "a_colour"}});
+  if (!line) return line.error();
+  auto background = ShaderProgram::create(kBackgroundVertex, kBackgroundFragment, {});
+  if (!background) return background.error();
+  mesh_program_ = std::move(*mesh);
+  line_program_ = std::move(*line);
+  background_program_ = std::move(*background);
+
+  glGenVertexArrays(1, &mesh_vao_);
+  glGenBuffers(1, &mesh_vbo_);
+  glGenBuffers(1, &mesh_ebo_);
+  glBindVertexArray(mesh_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_ebo_);
+  glEnableVertexAttribArray(kPosition);
+  glVertexAttribPointer(kPosition, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
+                        reinterpret_cast<void*>(offsetof(MeshVertex, position)));
+  glEnableVertexAttribArray(kNormal);
+  glVertexAttribPointer(kNormal, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
+                        reinterpret_cast<void*>(offsetof(MeshVertex, normal)));
+  glEnableVertexAttribArray(kColour);
+  glVertexAttribPointer(kColour, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(MeshVertex),
+                        reinterpret_cast<void*>(offsetof(MeshVertex, rgba)));
+
+  for (auto [vao, vbo] : {std::pair{&scene_line_vao_, &scene_line_vbo_}, std::pair{&overlay_vao_, &overlay_vbo_}}) {
+    glGenVertexArrays(1, vao);
+    glGenBuffers(1, vbo);
+    glBindVertexArray(*vao);
+    glBindBuffer(GL_ARRAY_BUFFER, *vbo);
+    line_attributes();
+  }
+  glGenVertexArrays(1, &background_vao_);
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+
+  GLfloat range[2] = {1, 1};
+  glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, range);
+  max_line_width_ = range[1];
+  while (glGetError() != GL_NO_ERROR) {
+  }
+  return Status::ok();
+}
+
+void SceneRenderer::upload(const CacheUpdate& u) {
+  const auto& v = cache_.vertices();
+  const auto& i = cache_.indices();
+  const auto& l = cache_.line_vertices();
+  glBindVertexArray(mesh_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
+  if (u.layout_changed) {
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(MeshVertex)), v.data(), GL_DYNAMIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(i.size() * sizeof(std::uint32_t)), i.data(), GL_DYNAMIC_DRAW);
+  } else {
+    if (!u.vertices.empty())
+      glBufferSubData(GL_ARRAY_BUFFER, GLintptr(u.vertices.begin * sizeof(MeshVertex)),
+                      GLsizeiptr((u.vertices.end - u.vertices.begin) * sizeof(MeshVertex)), &v[u.vertices.begin]);
+    if (!u.indices.empty())
+      glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, GLintptr(u.indices.begin * sizeof(std::uint32_t)),
+                      GLsizeiptr((u.indices.end - u.indices.begin) * sizeof(std::uint32_t)), &i[u.indices.begin]);
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, scene_line_vbo_);
+  if (u.layout_changed)
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(l.size() * sizeof(LineVertex)), l.data(), GL_DYNAMIC_DRAW);
+  else if (!u.line_vertices.empty())
+    glBufferSubData(GL_ARRAY_BUFFER, GLintptr(u.line_vertices.begin * sizeof(LineVertex)),
+                    GLsizeiptr((u.line_vertices.end - u.line_vertices.begin) * sizeof(LineVertex)),
+                    &l[u.line_vertices.begin]);
+}
+
+void SceneRenderer::draw_lines(unsigned vao, unsigned vbo, const std::vector<LineVertex>& lines,
+                               bool upload_all) {
+  if (lines.empty()) return;
+  glBindVertexArray(vao);
+  if (upload_all) {
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    const std::size_t bytes = lines.size() * sizeof(LineVertex);
+    if (bytes > overlay_capacity_) {
+      overlay_capacity_ = bytes * 2;
+      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(overlay_capacity_), nullptr, GL_STREAM_DRAW);
+    }
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(bytes), lines.data());
+  }
+  glDrawArrays(GL_LINES, 0, GLsizei(lines.size()));
+}
+
+void SceneRenderer::sync(const Scene& scene) {
+  const CacheUpdate u = cache_.sync(scene);
+  pending_.layout_changed = pending_.layout_changed || u.layout_changed;
+  pending_.vertices.include(u.vertices.begin, u.vertices.end);
+  pending_.indices.include(u.indices.begin, u.indices.end);
+  pending_.line_vertices.include(u.line_vertices.begin, u.line_vertices.end);
+  pending_.objects_tessellated += u.objects_tessellated;
+}
+
+FrameStats SceneRenderer::draw(const Scene& scene, const FrameSettings& s) {
+  FrameStats stats;
+  if (!initialised() || s.width <= 0 || s.height <= 0) return stats;
+  sync(scene);
+  stats.objects_tessellated = pending_.objects_tessellated;
+  upload(pending_);
+  pending_ = CacheUpdate{};
+
+  const double aspect = double(s.width) / s.height;
+  const Eigen::Matrix4d view_proj = s.camera.projection_matrix(aspect) * s.camera.view_matrix();
+
+  glViewport(s.x, s.y, s.width, s.height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(s.x, s.y, s.width, s.height);
+  glClearStencil(0);
+  glClearDepth(1.0);
+  glDepthMask(GL_TRUE);
+  glStencilMask(0xff);
+  glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_STENCIL_TEST);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glLineWidth(1.0f);
+
+  // Background gradient.
+  glDisable(GL_DEPTH_TEST);
+  glUseProgram(background_program_.id());
+  glUniform3f(background_program_.uniform("u_top"), s.background_top.r, s.background_top.g, s.background_top.b);
+  glUniform3f(background_program_.uniform("u_bottom"), s.background_bottom.r, s.background_bottom.g,
+              s.background_bottom.b);
+  glBindVertexArray(background_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  ++stats.draw_calls;
+
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+
+  // The whole cell in one call.
+  glUseProgram(mesh_program_.id());
+  set_matrix(mesh_program_, "u_view_proj", view_proj);
+  const Vector3 forward = s.camera.forward();
+  set_vec3(mesh_program_, "u_eye", s.camera.perspective() ? s.camera.eye() : Vector3::Zero());
+  set_vec3(mesh_program_, "u_view_dir", -forward);
+  set_vec3(mesh_program_, "u_key_light", -forward + s.camera.up() * 0.8 - s.camera.right() * 0.5);
+  glUniform4f(mesh_program_.uniform("u_tint"), 0, 0, 0, 0);
+  const auto index_count = GLsizei(cache_.indices().size());
+  if (index_count > 0) {
+    glBindVertexArray(mesh_vao_);
+    glDrawElements(GL_TRIANGLES, index_count, GL_UNSIGNED_INT, nullptr);
+    ++stats.draw_calls;
+    stats.triangles = cache_.indices().size() / 3;
+  }
+
+  glUseProgram(line_program_.id());
+  set_matrix(line_program_, "u_view_proj", view_proj);
+  glUniform4f(line_program_.uniform("u_override"), 0, 0, 0, 0);
+  if (!cache_.line_vertices().empty()) {
+    glBindVertexArray(scene_line_vao_);
+    glDrawArrays(GL_LINES, 0, GLsizei(cache_.line_vertices().size()));
+    ++stats.draw_calls;
+  }
+  if (s.overlay && !s.overlay->vertices().empty()) {
+    draw_lines(overlay_vao_, overlay_vbo_, s.overlay->vertices(), true);
+    ++stats.draw_calls;
+  }
+
+  // Selection: tint what is visible and mark it in the stencil, then draw wide
+  // edges where the stencil is clear: an outline around the silhouette.
+  if (s.selected) {
+    if (const ObjectSlot* slot = cache_.slot(*s.selected); slot && slot->index_count > 0) {
+      const auto offset = reinterpret_cast<void*>(std::uintptr_t(slot->first_index) * sizeof(std::uint32_t));
+      const Colour& c = s.selection_colour;
+      glUseProgram(mesh_program_.id());
+      glUniform4f(mesh_program_.uniform("u_tint"), c.r, c.g, c.b, 0.30f);
+      glEnable(GL_STENCIL_TEST);
+      glStencilFunc(GL_ALWAYS, 1, 0xff);
+      glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+      glBindVertexArray(mesh_vao_);
+      glDrawElements(GL_TRIANGLES, GLsizei(slot->index_count), GL_UNSIGNED_INT, offset);
+      glUniform4f(mesh_program_.uniform("u_tint"), c.r, c.g, c.b, 1.0f);
+      glStencilFunc(GL_NOTEQUAL, 1, 0xff);
+      glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+      glDisable(GL_DEPTH_TEST);
+      glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+      glLineWidth(std::min(3.0f, max_line_width_));
+      glDrawElements(GL_TRIANGLES, GLsizei(slot->index_count), GL_UNSIGNED_INT, offset);
+      glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+      glLineWidth(1.0f);
+      glDisable(GL_STENCIL_TEST);
+      glEnable(GL_DEPTH_TEST);
+      stats.draw_calls += 2;
+    }
+    if (const ObjectSlot* slot = cache_.slot(*s.selected); slot && slot->line_vertex_count > 0) {
+      const Colour& c = s.selection_colour;
+      glUseProgram(line_program_.id());
+      glUniform4f(line_program_.uniform("u_override"), c.r, c.g, c.b, 1.0f);
+      glDisable(GL_DEPTH_TEST);
+      glBindVertexArray(scene_line_vao_);
+      glDrawArrays(GL_LINES, GLint(slot->first_line_vertex), GLsizei(slot->line_vertex_count));
+      glEnable(GL_DEPTH_TEST);
+      ++stats.draw_calls;
+    }
+  }
+
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glUseProgram(0);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_SCISSOR_TEST);
+  return stats;
+}
+
+}  // namespace ukms::render
