@@ -1,5 +1,6 @@
 #include "ukms/export/arm_posture.hpp"
 
+#include <cmath>
 #include <vector>
 
 #include "ukms/kinematics/configuration.hpp"
@@ -33,6 +34,15 @@ ArmPosture arm_posture(const Chain& chain, const JointVector& q) {
   p.elbow_singular = std::abs(side) <= 1e-9 * std::max(1.0, upper.norm() * to_wrist.norm());
   p.elbow_up = side > 0.0;
   return p;
+}
+
+JointVector boundary_stable(const JointVector& rad) {
+  JointVector out = rad;
+  for (int i = 0; i < out.size(); ++i) {
+    const double micro_deg = std::round(rad_to_deg(rad[i]) * 1e6);
+    out[i] = deg_to_rad(micro_deg == 0.0 ? 0.0 : micro_deg / 1e6);
+  }
+  return out;
 }
 
 }  // namespace ukms

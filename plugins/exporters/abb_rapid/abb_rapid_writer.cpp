@@ -207,7 +207,7 @@ class Writer {
   }
 
   std::string confdata(const JointVector& q) const {
-    const JointVector c = chain_.to_controller(q);
+    const JointVector c = boundary_stable(chain_.to_controller(q));
     const ArmPosture a = arm_posture(chain_, q);
     const int b = a.behind ? 1 : 0;
     const int e = (a.elbow_up != settings_.elbow_inverted) ? 0 : 1;

@@ -169,7 +169,7 @@ class Writer {
   }
 
   std::string config_string(const JointVector& q) const {
-    const JointVector c = controller(q);
+    const JointVector c = boundary_stable(controller(q));
     const ArmPosture a = arm_posture(chain_, q);
     const bool flip = settings_.flip_when_j5_positive ? c[4] >= 0.0 : c[4] < 0.0;
     const bool up = a.elbow_up != settings_.elbow_inverted;

@@ -141,7 +141,7 @@ class Writer {
 
   std::string e6pos(const ProgramPoint& p) const {
     const std::vector<double> v = pose_to_values(Convention::kuka_abc, p.pose * tool_turn_);
-    const JointVector c = controller(p.q);
+    const JointVector c = boundary_stable(controller(p.q));
     const ArmPosture a = arm_posture(chain_, p.q);
     const int s = (a.behind ? 1 : 0) + ((a.elbow_up != settings_.elbow_inverted) ? 2 : 0) + (c[4] <= 0.0 ? 4 : 0);
     int t = 0;

@@ -29,4 +29,9 @@ struct ArmPosture {
 /// (the wrist centre for the usual spherical wrist). `q` in DH joint values.
 ArmPosture arm_posture(const Chain& chain, const JointVector& q);
 
+/// Revolute joint values (rad) rounded to 1e-6 deg, so that flags depending on a
+/// joint's sign, quadrant or turn do not flip on round-off at exact boundaries
+/// (J6 = 180 deg, J5 = 0). Exporters and the lint use it alike.
+JointVector boundary_stable(const JointVector& rad);
+
 }  // namespace ukms

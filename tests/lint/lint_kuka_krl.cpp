@@ -1,0 +1,194 @@
+// KUKA KRL .src/.dat lint: notes/pendant-formats.md section 1.3.
+#include <cmath>
+#include <regex>
+#include <set>
+
+#include "ukms/export/arm_posture.hpp"
+#include "ukms/math/convention.hpp"
+#include "ukms_lint/lint_support.hpp"
+
+namespace ukms::lint {
+namespace {
+using namespace detail;
+
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+const std::string kNum = R"((-?[0-9]+(?:\.[0-9]+)?))";
+const std::string kExt = R"(,E1 0\.0,E2 0\.0,E3 0\.0,E4 0\.0,E5 0\.0,E6 0\.0\})";
+
+}  // namespace
+
+LintResult lint_kuka_krl(const std::vector<ExportedFile>& files, const LintOptions& options) {
+  LintResult r;
+  static const std::regex def_re(R"(^DEF ([A-Za-z][A-Za-z0-9_]*) \( \)$)");
+  static const std::regex defdat_re(R"(^DEFDAT ([A-Za-z][A-Za-z0-9_]*) PUBLIC$)");
+  static const std::regex e6pos_re("^  DECL E6POS ([A-Za-z0-9_]+)=\\{X " + kNum + ",Y " + kNum + ",Z " + kNum + ",A " + kNum + ",B " + kNum + ",C " + kNum + ",S (\\d+),T (\\d+)" + kExt + "$");
+  static const std::regex e6axis_re("^  DECL E6AXIS ([A-Za-z0-9_]+)=\\{A1 " + kNum + ",A2 " + kNum + ",A3 " + kNum + ",A4 " + kNum + ",A5 " + kNum + ",A6 " + kNum + kExt + "$");
+  static const std::regex frame_re("^  \\$(TOOL|BASE) = (?:(?:TOOL|BASE)_DATA\\[(\\d+)\\]  ; expected )?\\{X " + kNum + ",Y " + kNum + ",Z " + kNum + ",A " + kNum + ",B " + kNum + ",C " + kNum + "\\}$");
+  static const std::regex motion_re(R"(^  (PTP|LIN|CIRC) ([A-Za-z0-9_$]+)(?:, ([A-Za-z0-9_]+))?( C_PTP| C_DIS)?$)");
+  static const std::regex vel_cp_re("^  \\$VEL\\.CP = " + kNum + "$");
+  static const std::regex vel_ptp_re(R"(^  BAS \(#VEL_PTP, (\d+)\)$)");
+  static const std::regex apo_re("^  \\$APO\\.(CDIS|CPTP) = " + kNum + "$");
+  static const std::regex call_re(R"(^  ([A-Za-z][A-Za-z0-9_]*)\(\)$)");
+  static const std::regex meta_re(R"(^&(ACCESS RVP|REL 1|COMMENT [^;]*|PARAM TEMPLATE = C:\\KRC\\Roboter\\Template\\vorgabe|PARAM EDITMASK = \*)$)");
+  std::smatch m;
+  std::set<std::string> src_names, dat_names, called;
+  std::map<std::string, std::vector<LintMove>> moves_by;
+  std::map<std::string, std::vector<std::string>> calls_by;
+  std::map<std::string, std::string> main_file;
+
+  for (const ExportedFile& f : files) {
+    const bool src = f.name.size() > 4 && f.name.substr(f.name.size() - 4) == ".src";
+    const bool dat = f.name.size() > 4 && f.name.substr(f.name.size() - 4) == ".dat";
+    if (!src && !dat) { add(r, f.name, 0, "kuka.pair", "KRL files end in .src or .dat"); continue; }
+    const std::string base = f.name.substr(0, f.name.size() - 4);
+    (src ? src_names : dat_names).insert(upper(base));
+    if (!is_identifier(base, 24)) add(r, f.name, 0, "kuka.identifier", "'" + base + "' is not a KRL name (letter, then letters, digits, _; at most 24)");
+    const auto lines = split_lines(f, "\r\n", "kuka", r);
+    std::size_t i = 0;
+    while (i < lines.size() && !lines[i].text.empty() && lines[i].text[0] == '&') {
+      const std::string t(lines[i].text);
+      if (!std::regex_match(t, meta_re)) add(r, f.name, lines[i].number, "kuka.header", "unexpected editor line '" + t.substr(0, 40) + "'");
+      ++i;
+    }
+    if (i >= lines.size()) { add(r, f.name, 0, "kuka.pair", "no DEF/DEFDAT line"); continue; }
+    const std::string head(lines[i].text);
+    if (!std::regex_match(head, m, src ? def_re : defdat_re) || upper(m[1]) != upper(base)) {
+      add(r, f.name, lines[i].number, "kuka.pair", std::string(src ? "DEF" : "DEFDAT") + " must name the file's program '" + base + "'");
+      continue;
+    }
+    const std::string end_word = src ? "END" : "ENDDAT";
+    if (lines.back().text != end_word) add(r, f.name, lines.back().number, "kuka.pair", "the file must end with " + end_word);
+    bool first_motion = true;
+    double last_vel = -1;
+    for (++i; i + 1 < lines.size(); ++i) {
+      const std::string t(lines[i].text);
+      const int ln = lines[i].number;
+      if (dat) {
+        std::smatch v;
+        LintPoint p;
+        p.file = base;
+        p.line = ln;
+        if (std::regex_match(t, v, e6pos_re)) {
+          std::vector<double> vals;
+          for (int g = 2; g <= 7; ++g) vals.push_back(std::stod(v[g]));
+          for (int a = 3; a < 6; ++a) if (!(vals[a] > -180.0005 && vals[a] <= 180.0005)) add(r, f.name, ln, "kuka.range", "A, B and C must be in (-180, 180] deg");
+          const int s = std::stoi(v[8]), tt = std::stoi(v[9]);
+          if (s > 7 || tt > 63) add(r, f.name, ln, "kuka.status", "S must be 0..7 and T 0..63");
+          p.name = v[1];
+          p.pose = *pose_from_values(Convention::kuka_abc, vals);
+          p.config = std::to_string(s) + "," + std::to_string(tt);
+        } else if (std::regex_match(t, v, e6axis_re)) {
+          p.name = v[1];
+          p.joint_form = true;
+          p.joints = JointVector::Zero(6);
+          for (int g = 0; g < 6; ++g) {
+            const double d = std::stod(v[g + 2]);
+            if (std::abs(d) > 720.0) add(r, f.name, ln, "kuka.range", "axis beyond +-720 deg");
+            p.joints[g] = deg_to_rad(d);
+          }
+        } else {
+          add(r, f.name, ln, "kuka.statement", "not a declaration this exporter writes: '" + t.substr(0, 60) + "'");
+          continue;
+        }
+        if (!is_identifier(p.name, 24)) add(r, f.name, ln, "kuka.identifier", "'" + p.name + "' is not a KRL name");
+        const std::string key = upper(base) + ":" + upper(p.name);
+        if (r.points.count(key)) add(r, f.name, ln, "kuka.point-defined", "'" + p.name + "' is declared twice");
+        r.points[key] = p;
+        continue;
+      }
+      if (t.empty() || starts_with(detail::trim(t), ";")) continue;
+      if (t == "  BAS (#INITMOV, 0)" || t == "  PTP $AXIS_ACT") {
+        if (t == "  PTP $AXIS_ACT") first_motion = false;
+        continue;
+      }
+      if (std::regex_match(t, m, frame_re)) {
+        std::vector<double> vals;
+        for (int g = 3; g <= 8; ++g) vals.push_back(std::stod(m[g]));
+        (m[1] == "TOOL" ? r.tool : r.user_frame) = *pose_from_values(Convention::kuka_abc, vals);
+        continue;
+      }
+      if (std::regex_match(t, m, vel_cp_re)) {
+        last_vel = std::stod(m[1]);
+        if (last_vel <= 0 || last_vel > 3.0) add(r, f.name, ln, "kuka.units", "$VEL.CP is m/s: " + std::string(m[1]) + " is out of 0..3");
+        continue;
+      }
+      if (std::regex_match(t, m, vel_ptp_re)) {
+        const int v = std::stoi(m[1]);
+        if (v < 1 || v > 100) add(r, f.name, ln, "kuka.units", "BAS (#VEL_PTP) is percent, 1..100");
+        continue;
+      }
+      if (std::regex_match(t, m, apo_re)) {
+        const double v = std::stod(m[2]);
+        if (v < 0 || (m[1] == "CPTP" && v > 100)) add(r, f.name, ln, "kuka.units", "$APO value out of range");
+        continue;
+      }
+      if (std::regex_match(t, m, motion_re)) {
+        if (first_motion && main_file.empty() && m[1] != "PTP") add(r, f.name, ln, "kuka.bco", "the first motion must be a PTP (BCO run)");
+        first_motion = false;
+        LintMove mv;
+        mv.file = base;
+        mv.line = ln;
+        mv.type = m[1] == "PTP" ? MoveType::joint : m[1] == "LIN" ? MoveType::linear : MoveType::circular;
+        if ((m[1] == "CIRC") != m[3].matched) { add(r, f.name, ln, "kuka.statement", "CIRC takes an auxiliary point and a target"); continue; }
+        if (m[4].matched && ((m[1] == "PTP") != (m[4] == " C_PTP"))) add(r, f.name, ln, "kuka.statement", "PTP approximates with C_PTP, LIN/CIRC with C_DIS");
+        if (m[1] != "PTP" && last_vel < 0) add(r, f.name, ln, "kuka.units", "LIN/CIRC before $VEL.CP is set");
+        const std::string a = upper(base) + ":" + upper(m[2]);
+        if (m[3].matched) { mv.via = a; mv.target = upper(base) + ":" + upper(m[3]); }
+        else mv.target = a;
+        moves_by[upper(base)].push_back(mv);
+        continue;
+      }
+      if (std::regex_match(t, m, call_re)) { calls_by[upper(base)].push_back(upper(m[1])); called.insert(upper(m[1])); continue; }
+      add(r, f.name, ln, "kuka.statement", "not a statement this exporter writes: '" + t.substr(0, 60) + "'");
+    }
+  }
+  for (const std::string& s : src_names) if (!dat_names.count(s)) add(r, s + ".src", 0, "kuka.pair", "no " + s + ".dat next to " + s + ".src");
+  for (const std::string& d : dat_names) if (!src_names.count(d)) add(r, d + ".dat", 0, "kuka.pair", "no .src for " + d + ".dat");
+  for (const auto& [prog, moves] : moves_by)
+    for (const LintMove& mv : moves)
+      for (const std::string* key : {&mv.via, &mv.target})
+        if (!key->empty() && !r.points.count(*key))
+          add(r, prog + ".src", mv.line, "kuka.point-defined", "'" + key->substr(key->find(':') + 1) + "' is not declared in " + prog + ".dat");
+  for (const auto& [prog, calls] : calls_by)
+    for (const std::string& c : calls) if (!src_names.count(c)) add(r, prog + ".src", 0, "kuka.call", c + "(): no such program among the files");
+  for (const std::string& s : src_names) {
+    if (called.count(s)) continue;
+    for (const LintMove& mv : moves_by[s]) r.moves.push_back(mv);
+    for (const std::string& c : calls_by[s]) for (const LintMove& mv : moves_by[c]) r.moves.push_back(mv);
+  }
+  if (options.chain) {
+    const Chain& chain = *options.chain;
+    bool elbow_inverted = false, axis_x = false;
+    const auto& st = options.export_options.settings;
+    if (auto it = st.find("kuka.elbow_polarity"); it != st.end()) elbow_inverted = it->second == "-1";
+    if (auto it = st.find("kuka.tool_axis"); it != st.end()) axis_x = it->second == "x";
+    const Pose turn_back = make_pose(Vector3::Zero(), axis_x ? rot_y(deg_to_rad(90.0)) : Matrix3::Identity());
+    const Pose frame = options.base_T_user_frame;
+    std::optional<JointVector> q;
+    for (const LintMove& mv : r.moves)
+      for (const std::string* key : {&mv.via, &mv.target}) {
+        if (key->empty() || !r.points.count(*key)) continue;
+        const LintPoint& p = r.points[*key];
+        if (p.joint_form) { q = chain.from_controller(p.joints); continue; }
+        if (!q) continue;
+        auto next = track_linear(chain, *q, frame * p.pose * turn_back);
+        if (!next) { q.reset(); continue; }
+        const JointVector c = boundary_stable(chain.to_controller(*next));
+        const ArmPosture a = arm_posture(chain, *next);
+        const int s = (a.behind ? 1 : 0) + ((a.elbow_up != elbow_inverted) ? 2 : 0) + (c[4] <= 0 ? 4 : 0);
+        int t = 0;
+        for (int j = 0; j < 6; ++j) if (c[j] < 0) t |= 1 << j;
+        const std::string want = std::to_string(s) + "," + std::to_string(t);
+        if (want != p.config && mv.type != MoveType::joint)
+          add(r, p.file + ".dat", p.line, "kuka.status", "S,T of '" + p.name + "' are " + p.config + " but the solution reached along the path gives " + want);
+        q = next;
+      }
+  }
+  return r;
+}
+
+}  // namespace ukms::lint

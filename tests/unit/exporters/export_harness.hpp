@@ -1,0 +1,58 @@
+#pragma once
+// Loads the four exporter plugins and exports a program through the lint.
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "ukms/export/program_check.hpp"
+#include "ukms/plugin/registry.hpp"
+#include "ukms_lint/lint.hpp"
+
+namespace ukms::test {
+
+inline const std::vector<std::string>& exporter_ids() {
+  static const std::vector<std::string> ids{"fanuc-ls", "abb-rapid", "kuka-krl", "urscript"};
+  return ids;
+}
+
+inline Registry& exporter_registry() {
+  static Registry* registry = [] {
+    auto* r = new Registry();  // lives until exit: exporters outlive every test
+    for (const char* f : {"ukms-exporter-fanuc-ls.so", "ukms-exporter-abb-rapid.so",
+                          "ukms-exporter-kuka-krl.so", "ukms-exporter-urscript.so"}) {
+      const PluginRecord& rec = r->load(std::filesystem::path(UKMS_PLUGIN_DIR) / f);
+      if (rec.state != PluginState::loaded) FAIL("plugin " << f << ": " << rec.reason);
+    }
+    return r;
+  }();
+  return *registry;
+}
+
+inline ExportOptions fixed_time(ExportOptions o = {}) {
+  o.timestamp = "2024-01-01 12:00:00";
+  return o;
+}
+
+/// Exports and lints (with the chain, so configuration data is recomputed); the
+/// test fails with the lint's report when a rule is broken.
+inline std::vector<ExportedFile> export_linted(const std::string& id, const Program& program,
+                                               const ExportOptions& options, lint::LintResult* parsed = nullptr) {
+  const Exporter* e = exporter_registry().exporter(id);
+  REQUIRE(e != nullptr);
+  auto files = e->write(program, options);
+  REQUIRE_MESSAGE(files.has_value(), id << ": " << (files ? "" : files.error().message));
+  const Chain chain = program_chain(program);
+  lint::LintOptions lo;
+  lo.chain = &chain;
+  lo.export_options = options;
+  lo.base_T_user_frame = program.base_T_user_frame;
+  lint::LintResult r = lint::lint_files(id, *files, lo);
+  CHECK_MESSAGE(r.ok(), id << " lint:\n" << r.report());
+  if (parsed) *parsed = std::move(r);
+  return *files;
+}
+
+}  // namespace ukms::test
