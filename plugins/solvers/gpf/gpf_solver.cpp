@@ -1,0 +1,98 @@
+// The "gpf" IkSolver: the GPF analytic solution behind the plugin interface. The core
+// wrapper (IkSolver::solve) checks the inputs, recomputes errors, indicators and limit
+// flags and applies the options; this file only turns the raw eight into IkSolutions.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "gpf_ik.hpp"
+#include "gpf_model.hpp"
+#include "ukms/plugin/abi.hpp"
+#include "ukms/plugin/registrar.hpp"
+
+namespace ukms::gpf {
+namespace {
+
+std::string mm(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f mm", v);
+  return buf;
+}
+
+std::string describe(ReachLimit limit, double distance) {
+  switch (limit) {
+    case ReachLimit::too_far: return "the wrist centre is " + mm(distance) + " beyond the stretched arm";
+    case ReachLimit::too_near: return "the wrist centre is " + mm(distance) + " inside the folded arm's reach";
+    case ReachLimit::inside_shoulder:
+      return "the wrist centre is " + mm(distance) +
+             " nearer the joint-1 axis than the shoulder offset d2 + K2 d3 allows";
+    case ReachLimit::none: break;
+  }
+  return {};
+}
+
+// Why branches are missing; empty when all eight exist.
+std::string reach_message(const GpfSolutions& raw) {
+  const bool same = raw.limit[0] == raw.limit[1] && raw.out_of_reach_mm[0] == raw.out_of_reach_mm[1];
+  if (raw.count == 0 && same) return "target out of reach: " + describe(raw.limit[0], raw.out_of_reach_mm[0]);
+  std::string msg;
+  for (int a = 0; a < 2; ++a) {
+    if (raw.limit[a] == ReachLimit::none) continue;
+    if (!msg.empty()) msg += "; ";
+    msg += std::string("arm branch A=") + (a == 0 ? "+1" : "-1") + ": " +
+           describe(raw.limit[a], raw.out_of_reach_mm[a]);
+  }
+  if (raw.count == 0) return "target out of reach: " + msg;
+  return std::to_string(raw.count) + " of 8 solutions; " + msg;
+}
+
+class GpfSolver final : public IkSolver {
+ private:
+  std::string_view do_id() const override { return "gpf"; }
+  std::string_view do_label() const override { return "GPF analytic (thesis chapter 3)"; }
+  SolverKind do_kind() const override { return SolverKind::analytic; }
+
+  Support do_supports(const Chain& chain) const override {
+    auto model = make_gpf_model(chain);
+    return model ? Support::supported() : Support::refused(model.error().message);
+  }
+
+  IkResult do_solve(const Chain& chain, const Pose& base_T_tool, const IkOptions& options) const override {
+    IkResult result;
+    auto model = make_gpf_model(chain);
+    if (!model) {
+      result.status = IkStatus::unsupported;
+      result.message = model.error().message;
+      return result;
+    }
+    GpfSeed seed;
+    if (options.seed) {
+      seed.q1 = (*options.seed)[0];
+      seed.q4 = (*options.seed)[3];
+    }
+    GpfSolutions raw;
+    gpf::solve(*model, base_T_tool, seed, options.position_tolerance_mm, raw);
+    result.solutions.reserve(static_cast<std::size_t>(raw.count));
+    for (int i = 0; i < 8; ++i) {
+      const GpfSolution& g = raw.solution[i];
+      if (!g.valid) continue;
+      IkSolution s;
+      s.joints = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(g.q);
+      s.configuration = Configuration::from_thesis_index(i);
+      s.flags = g.flags;
+      result.solutions.push_back(std::move(s));
+    }
+    result.message = reach_message(raw);
+    if (raw.count == 0) result.status = IkStatus::unreachable;
+    return result;
+  }
+};
+
+void register_gpf(PluginRegistrar& registrar) { registrar.add_solver(std::make_unique<GpfSolver>()); }
+
+}  // namespace
+}  // namespace ukms::gpf
+
+UKMS_PLUGIN("ukms.solver.gpf", "1.0.0",
+            "GPF analytic IK (thesis chapter 3): eight solutions of every Puma- or Fanuc-type 6R arm",
+            ukms::gpf::register_gpf)
