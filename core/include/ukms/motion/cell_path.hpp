@@ -1,0 +1,27 @@
+#pragma once
+// Paths of a work cell: looking up the robot, targets and solver (the one part of the
+// motion module that knows the work-cell document).
+
+#include "ukms/io/work_cell.hpp"
+#include "ukms/motion/path_problem.hpp"
+#include "ukms/motion/path_solver.hpp"
+#include "ukms/plugin/registry.hpp"
+
+namespace ukms {
+
+/// The solver for a robot of a cell: the one the cell pins (WorkCell::solver_choice),
+/// else the first of Registry::solvers_for(chain, robot.preferred_solvers()). The
+/// error names the robot, the solver and why (not loaded, does not serve the chain,
+/// none available).
+Expected<const IkSolver*> choose_solver(const WorkCell& cell, NodeId robot_node, const Registry& registry);
+
+/// Looks up a path's robot, targets and solver. The error names the path, the move
+/// (1-based) and the field: an unknown robot or target, a circular move without a
+/// via point, a speed that is not positive, no solver.
+Expected<PathProblem> resolve_path(const WorkCell& cell, const Path& path, const Registry& registry);
+
+/// resolve_path() then solve_path(); the error is resolve_path's.
+Expected<PathSolution> solve_path(const WorkCell& cell, const Path& path, const Registry& registry,
+                                  const PathOptions& options = {});
+
+}  // namespace ukms

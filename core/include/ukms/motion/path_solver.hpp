@@ -1,0 +1,57 @@
+#pragma once
+// Solving and simulating a path (thesis 4.2.6, 5.3.4 and future work 6.3 items 1 and
+// 2): one solution per target, interpolation of every move, findings, timing.
+//
+// Solution choice per target: a configuration pinned on the target wins (the
+// nearest solution that matches it); otherwise the solution nearest the previous
+// target's joints (weighted joint distance) among those within the limits and not
+// singular; the first target starts from the robot's current joints. Linear and
+// circular moves arrive where the tracked motion arrives (branch continuity).
+//
+// Interpolation: joint moves are synchronised (all joints start and stop together,
+// straight in joint space) with a trapezoidal profile whose limits are each joint's
+// maximum speed (scaled by the move's speed percent) and acceleration. Linear and
+// circular moves solve the inverse kinematics at every step (nearest to the
+// previous step), refine steps where joints jump, and time the path parameter with
+// the programmed TCP speed and the Cartesian acceleration, slowed wherever a joint
+// would exceed its maximum speed. Zones are not blended: the simulation stops at
+// every target (the cycle time is an upper bound for zoned paths).
+
+#include <vector>
+
+#include "ukms/motion/path_problem.hpp"
+#include "ukms/motion/path_solution.hpp"
+
+namespace ukms {
+
+struct PathOptions {
+  /// Largest step of the tool centre point (mm) and of its rotation (rad) between
+  /// tracked samples of a Cartesian move.
+  double max_step_mm = 1.0;
+  double max_step_rad = deg_to_rad(0.5);
+  /// Tracking: a step where a joint changes by more than this (rad/mm) is halved,
+  /// down to max_refinement_depth times; a jump that stays is a branch change.
+  double max_joint_step = deg_to_rad(5.0);
+  int max_refinement_depth = 16;
+  /// Pose error (mm) a tracked sample may have before it counts as unreachable.
+  double position_tolerance_mm = 1e-3;
+  /// Weights of the joint distance used for the nearest rule; empty: all 1.
+  std::vector<double> joint_weights;
+  /// Cartesian limits of linear and circular moves (the TCP speed is the move's).
+  double tcp_acceleration_mm_s2 = 2000.0;
+  double orientation_speed_rad_s = deg_to_rad(180.0);
+  double orientation_acceleration_rad_s2 = deg_to_rad(720.0);
+  /// "Approached" thresholds: |wrist| and |elbow| measures below sin(angle), and the
+  /// shoulder measure below this many mm (see singularity.hpp).
+  double wrist_approach_rad = deg_to_rad(5.0);
+  double elbow_approach_rad = deg_to_rad(5.0);
+  double shoulder_approach_mm = 50.0;
+  /// Output trajectory step (s); 0: no trajectory (the segments still hold the motion).
+  double trajectory_step_s = 0.0;
+};
+
+/// Solves and simulates the path. Never fails: what cannot run is reported as
+/// findings (and the solution's complete() is false).
+PathSolution solve_path(const PathProblem& problem, const PathOptions& options = {});
+
+}  // namespace ukms

@@ -1,0 +1,39 @@
+#pragma once
+// One solution out of the solver's (up to eight) for a target (thesis 6.3, item 2).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ukms/motion/path_solution.hpp"
+#include "ukms/solve/ik_solver.hpp"
+
+namespace ukms {
+
+struct SolutionChoice {
+  bool found = false;
+  IkSolution solution;      ///< valid when found
+  ChoiceRule rule = ChoiceRule::none;
+  std::string explanation;  ///< which rule decided, or why nothing could be chosen
+  int solutions = 0;               ///< what the solver returned
+  int solutions_within_limits = 0;
+  /// When nothing was found: the reason (unreachable, or a pin nobody matches).
+  FindingKind failure = FindingKind::unreachable;
+};
+
+/// True when every non-zero field of `pin` equals the configuration's.
+bool matches_pin(const Configuration& configuration, const Configuration& pin);
+
+/// Chooses among every solution of `base_T_target`:
+/// - with a pin: the nearest (to `reference`) solution within limits whose A/E/W match
+///   the pin's non-zero fields; none: not found, failure pinned_configuration;
+/// - else the nearest solution within limits and not singular (IkFlag bits), then the
+///   nearest within limits if all are singular; none within limits: unreachable.
+/// `reference` is the previous target's joints, or the robot's current joints for the
+/// first target (`first_target`), which only changes the rule's name.
+SolutionChoice choose_solution(const IkSolver& solver, const Chain& chain, const Pose& base_T_target,
+                               const JointVector& reference, bool first_target,
+                               const std::optional<Configuration>& pin,
+                               const std::vector<double>& joint_weights = {});
+
+}  // namespace ukms

@@ -1,0 +1,62 @@
+#include "ukms/motion/path_solution.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ukms {
+namespace {
+
+JointVector cartesian_joints_at(const SegmentMotion& m, double tau) {
+  const auto& samples = m.samples;
+  if (samples.empty()) return m.q0;
+  if (tau <= samples.front().t) return samples.front().q;
+  if (tau >= samples.back().t) return samples.back().q;
+  const auto next = std::upper_bound(samples.begin(), samples.end(), tau,
+                                     [](double t, const SegmentSample& s) { return t < s.t; });
+  const SegmentSample& b = *next;
+  const SegmentSample& a = *(next - 1);
+  const double ds = b.s - a.s, dt = b.t - a.t;
+  if (ds <= 0.0 || dt <= 0.0) return b.q;
+  const double x = tau - a.t;
+  double s;
+  if (a.speed + b.speed > 0.0) {
+    // Constant acceleration between the samples.
+    const double accel = (b.speed - a.speed) / dt;
+    s = a.s + a.speed * x + 0.5 * accel * x * x;
+  } else {
+    // One step from rest to rest: a triangle peaking at mid-time.
+    const double half = 0.5 * dt, accel = ds / (half * half);
+    s = x <= half ? a.s + 0.5 * accel * x * x : b.s - 0.5 * accel * (dt - x) * (dt - x);
+  }
+  const double f = std::clamp((s - a.s) / ds, 0.0, 1.0);
+  return a.q + f * (b.q - a.q);
+}
+
+}  // namespace
+
+bool PathSolution::complete() const { return count(Severity::error) == 0; }
+
+int PathSolution::count(Severity s) const {
+  return static_cast<int>(std::count_if(findings.begin(), findings.end(),
+                                        [&](const Finding& f) { return f.severity == s; }));
+}
+
+bool PathSolution::has_unreachable_target() const {
+  return std::any_of(targets.begin(), targets.end(), [](const TargetSolution& t) { return !t.reachable; });
+}
+
+JointVector joints_at(const PathSolution& solution, double t) {
+  t = std::clamp(t, 0.0, solution.cycle_time_s);
+  JointVector q = solution.start_joints;
+  for (const SegmentMotion& m : solution.segments) {
+    if (!m.executed) break;
+    if (t < m.start_time_s) break;
+    const double tau = t - m.start_time_s;
+    if (m.type == MoveType::joint) q = m.q0 + m.profile.position(tau) * (m.q1 - m.q0);
+    else q = cartesian_joints_at(m, tau);
+    if (tau <= m.duration_s) break;
+  }
+  return q;
+}
+
+}  // namespace ukms
