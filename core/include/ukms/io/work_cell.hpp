@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "ukms/motion/path.hpp"
@@ -19,12 +21,28 @@ struct ViewSettings {
   bool show_link_frames = false;
 };
 
+/// Keys of a loaded file that no loaded code understands, kept so that saving loses
+/// nothing (DESIGN.md section 6). Each value is YAML text: a flow map
+/// ("{key: value, ...}"), written back after the keys this build knows.
+struct KeptYaml {
+  std::string top_level;
+  std::string view;
+  std::unordered_map<NodeId, std::string> nodes;  ///< unknown keys of known objects
+  std::map<std::string, std::string> paths;       ///< by path name
+  std::map<std::pair<std::string, std::size_t>, std::string> moves;  ///< by path name, move index
+  bool empty() const {
+    return top_level.empty() && view.empty() && nodes.empty() && paths.empty() && moves.empty();
+  }
+};
+
 struct WorkCell {
   Scene scene;
   std::vector<Path> paths;
   /// Robot node name -> pinned solver id.
   std::map<std::string, std::string> solver_choice;
   ViewSettings view;
+  /// What the file held that this build does not understand (see KeptYaml).
+  KeptYaml kept;
   /// Where it was loaded from (empty for a new cell).
   std::filesystem::path source;
 

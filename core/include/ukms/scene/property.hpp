@@ -45,6 +45,8 @@ struct TableColumn {
   std::string key;
   std::string unit;                  ///< "mm", "deg", "" ...
   std::vector<std::string> options;  ///< non-empty: an enumeration column
+  /// Value a file may leave out (e.g. DH joint limits); nullopt: the column is required.
+  std::optional<double> default_value;
 };
 
 struct PropertyInfo {

@@ -1,0 +1,399 @@
+// Reading YAML work cells (docs/work-cell-format.md): parse_work_cell, load_work_cell.
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+#include <unordered_set>
+
+#include "property_yaml.hpp"
+#include "ukms/io/atomic_file.hpp"
+#include "ukms/io/cell_file.hpp"
+#include "ukms/io/opaque_object.hpp"
+#include "ukms/scene/robot.hpp"
+#include "yaml_text.hpp"
+
+namespace ukms {
+namespace {
+
+using io_detail::to_flow;
+
+constexpr int kMaxNesting = 64;  // attachment depth; deeper is a broken or hostile file
+
+// Thrown inside the reader only; parse_work_cell turns it into an Error.
+struct ReadError {
+  std::string message;
+};
+
+// The keys of a robot that depend on its chain: set after the family's own keys.
+bool depends_on_chain(std::string_view key) {
+  return key == "joints" || key == "home" || key == "max_speed" || key == "max_acceleration";
+}
+
+class CellReader {
+ public:
+  CellReader(std::string_view source, const Registry& registry, std::vector<std::string>* warnings)
+      : source_(source), registry_(registry), warnings_(warnings) {}
+
+  WorkCell read(std::string_view text) {
+    YAML::Node root;
+    try {
+      root = YAML::Load(std::string(text));
+    } catch (const YAML::Exception& e) {
+      throw ReadError{at(e.mark) + "not valid YAML: " + e.msg};
+    }
+    if (!root.IsMap()) throw ReadError{at(root.Mark()) + "a work cell is a map with the keys 'ukms' and 'objects'"};
+    check_unique_keys(root);
+    read_version(root);
+    std::string kept;
+    for (const auto& kv : root) {
+      const std::string key = kv.first.Scalar();
+      const YAML::Node& value = kv.second;
+      if (key == "ukms") continue;
+      if (key == "objects") read_objects(value, kRootNode, "", 0);
+      else if (key == "paths") paths_node_ = value;
+      else if (key == "view") read_view(value);
+      else if (key == "solver_choice") read_solver_choice(value);
+      else append_kept(kept, kv.first, value);
+    }
+    cell_.kept.top_level = close_kept(kept);
+    if (paths_node_) read_paths(paths_node_);
+    return std::move(cell_);
+  }
+
+ private:
+  std::string at(const YAML::Mark& m) const {
+    std::string s(source_);
+    if (m.line >= 0) s += ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+    return s + ": ";
+  }
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& message) const {
+    throw ReadError{at(n.Mark()) + message};
+  }
+
+  void warn(const std::string& message) {
+    if (warnings_) warnings_->push_back(std::string(source_) + ": " + message);
+  }
+
+  static void append_kept(std::string& kept, const YAML::Node& key, const YAML::Node& value) {
+    kept += kept.empty() ? "{" : ", ";
+    io_detail::append_flow(kept, key);
+    kept += ": ";
+    io_detail::append_flow(kept, value);
+  }
+  static std::string close_kept(std::string& kept) { return kept.empty() ? kept : kept + "}"; }
+
+  void check_unique_keys(const YAML::Node& map) const {
+    std::unordered_set<std::string> seen;
+    for (const auto& kv : map) {
+      if (!kv.first.IsScalar()) fail(kv.first, "keys must be plain names");
+      if (!seen.insert(kv.first.Scalar()).second)
+        fail(kv.first, "key '" + kv.first.Scalar() + "' appears twice");
+    }
+  }
+
+  std::string scalar(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsScalar()) fail(n, "'" + what + "' must be text");
+    return n.Scalar();
+  }
+
+  void read_version(const YAML::Node& root) {
+    const YAML::Node v = root["ukms"];
+    if (!v) fail(root, "missing 'ukms: " + std::to_string(kWorkCellFormatVersion) + "' (the format version)");
+    const auto version = v.IsScalar() ? io_detail::parse_integer(v.Scalar()) : std::nullopt;
+    if (!version || *version < 1) fail(v, "'ukms' is the format version, a whole number >= 1");
+    if (*version > kWorkCellFormatVersion)
+      fail(v, "format version " + std::to_string(*version) + " is newer than this build reads (" +
+                  std::to_string(kWorkCellFormatVersion) + "); update ukms");
+  }
+
+  void read_objects(const YAML::Node& list, NodeId parent, const std::string& parent_name, int depth) {
+    if (list.IsNull()) return;
+    if (!list.IsSequence()) fail(list, "'objects' and 'children' are lists of objects");
+    if (depth >= kMaxNesting) fail(list, "objects nested deeper than " + std::to_string(kMaxNesting) + " levels");
+    for (const YAML::Node& entry : list) read_object(entry, parent, parent_name, depth);
+  }
+
+  void read_object(const YAML::Node& entry, NodeId parent, const std::string& parent_name, int depth) {
+    if (!entry.IsMap()) fail(entry, "an object is a map with at least 'type' and 'name'");
+    check_unique_keys(entry);
+    const YAML::Node type_node = entry["type"];
+    if (!type_node) fail(entry, "object without 'type'");
+    const std::string type = scalar(type_node, "type");
+    std::string name;
+    if (const YAML::Node n = entry["name"]) name = scalar(n, "name");
+    if (name.empty()) fail(entry, "object of type '" + type + "' without a 'name'");
+    const std::string what = "object '" + name + "'";
+
+    int link = kObjectFrame;
+    if (const YAML::Node l = entry["link"]) {
+      const auto v = l.IsScalar() ? io_detail::parse_integer(l.Scalar()) : std::nullopt;
+      if (!v || *v < 0 || *v > kMaxJoints + 1) fail(l, what + ", field 'link': a link number 0.." + std::to_string(kMaxJoints + 1));
+      link = static_cast<int>(*v);
+    }
+
+    const Registry::ObjectType* info = registry_.object_type(type);
+    if (!info) {
+      add_opaque(entry, type, name, parent, link);
+      return;
+    }
+    Expected<ObjectPtr> made = registry_.create_object(type);
+    if (!made) fail(type_node, what + ": " + made.error().message);
+    ObjectPtr object = std::move(*made);
+    const bool robot = as_robot(*object) != nullptr;
+    set_properties(*object, entry, what);
+
+    std::string kept;
+    for (const auto& kv : entry) {
+      const std::string key = kv.first.Scalar();
+      if (key == "type" || key == "name" || key == "link" || key == "children") continue;
+      if (robot && key == "solver") continue;
+      if (object->property(key)) continue;
+      append_kept(kept, kv.first, kv.second);
+    }
+
+    Expected<NodeId> id = cell_.scene.add(std::move(object), name, parent, link);
+    if (!id) {
+      const YAML::Node where = entry["link"] && link != kObjectFrame ? entry["link"] : entry["name"];
+      fail(where, what + (parent == kRootNode ? "" : " (under '" + parent_name + "')") + ": " + id.error().message);
+    }
+    names_.insert(name);
+    if (!kept.empty()) cell_.kept.nodes.emplace(*id, close_kept(kept));
+    if (robot) {
+      if (const YAML::Node s = entry["solver"]) {
+        const std::string solver = scalar(s, "solver");
+        if (!solver.empty()) cell_.solver_choice[name] = solver;
+      }
+    }
+    if (const YAML::Node children = entry["children"]) read_objects(children, *id, name, depth + 1);
+  }
+
+  // Sets every declared property the entry holds. Robots get their family's keys
+  // (which define the chain) before the keys sized by the chain; any key that fails
+  // is retried once the others are set, so declaration order never matters.
+  void set_properties(Object3D& object, const YAML::Node& entry, const std::string& what) {
+    struct Pending {
+      std::string key;
+      PropertyValue value;
+      YAML::Node node;
+      std::string error;
+    };
+    std::vector<Pending> todo, last;
+    const bool robot = as_robot(object) != nullptr;
+    for (const PropertyInfo& info : object.properties()) {
+      const YAML::Node n = entry[info.key];
+      if (!n || info.read_only) continue;
+      PropertyValue value;
+      io_detail::ValueProblem problem;
+      if (!io_detail::read_property(info, n, value, problem))
+        throw ReadError{at(problem.mark) + what + ", field '" + info.key + "': " + problem.message};
+      (robot && depends_on_chain(info.key) ? last : todo).push_back({info.key, std::move(value), n, {}});
+    }
+    for (Pending& p : last) todo.push_back(std::move(p));
+    while (!todo.empty()) {
+      std::vector<Pending> failed;
+      for (Pending& p : todo)
+        if (Status s = object.set(p.key, p.value); !s) {
+          p.error = s.message();
+          failed.push_back(std::move(p));
+        }
+      if (failed.size() == todo.size())
+        fail(failed.front().node, what + ", field '" + failed.front().key + "': " + failed.front().error);
+      todo = std::move(failed);
+    }
+  }
+
+  void add_opaque(const YAML::Node& entry, const std::string& type, const std::string& name,
+                  NodeId parent, int link) {
+    auto object = std::make_unique<OpaqueObject>(type, to_flow(entry));
+    if (const YAML::Node o = entry["origin"]) {
+      PropertyInfo origin{.key = "origin", .type = PropertyType::pose};
+      PropertyValue v;
+      io_detail::ValueProblem ignored;
+      if (io_detail::read_property(origin, o, v, ignored) && !validate(origin, v))
+        object->set_origin(to_pose(std::get<PoseValue>(v)));
+    }
+    // A link number only means something on a robot; an unknown parent keeps it in its entry.
+    const bool link_ok = link == kObjectFrame ||
+                         (as_robot(cell_.scene.object(parent)) &&
+                          link <= as_robot(cell_.scene.object(parent))->dof() + 1);
+    Expected<NodeId> id = cell_.scene.add(std::move(object), name, parent, link_ok ? link : kObjectFrame);
+    if (!id) fail(entry["name"], "object '" + name + "': " + id.error().message);
+    names_.insert(name);
+    collect_names(entry["children"], 0);
+    warn("object '" + name + "' has type '" + type +
+         "', which no loaded plugin provides; it is kept unchanged and saved back as it was");
+  }
+
+  // Names inside a kept subtree, so paths may refer to them.
+  void collect_names(const YAML::Node& children, int depth) {
+    if (!children || !children.IsSequence() || depth > kMaxNesting) return;
+    for (const YAML::Node& c : children) {
+      if (!c.IsMap()) continue;
+      if (const YAML::Node n = c["name"]; n && n.IsScalar()) names_.insert(n.Scalar());
+      collect_names(c["children"], depth + 1);
+    }
+  }
+
+  void read_view(const YAML::Node& v) {
+    if (!v.IsMap()) fail(v, "'view' is a map {camera, perspective, show_grid, show_link_frames}");
+    check_unique_keys(v);
+    std::string kept;
+    for (const auto& kv : v) {
+      const std::string key = kv.first.Scalar();
+      const YAML::Node& value = kv.second;
+      auto flag = [&](bool& out) {
+        const auto b = value.IsScalar() ? io_detail::parse_bool(value.Scalar()) : std::nullopt;
+        if (!b) fail(value, "view, field '" + key + "': expected true or false");
+        out = *b;
+      };
+      if (key == "camera") {
+        const std::string c = scalar(value, "camera");
+        if (c != "iso" && c != "front" && c != "side" && c != "top")
+          fail(value, "view, field 'camera': one of iso, front, side, top; got '" + c + "'");
+        cell_.view.view = c;
+      } else if (key == "perspective") {
+        flag(cell_.view.perspective);
+      } else if (key == "show_grid") {
+        flag(cell_.view.show_grid);
+      } else if (key == "show_link_frames") {
+        flag(cell_.view.show_link_frames);
+      } else {
+        append_kept(kept, kv.first, value);
+      }
+    }
+    cell_.kept.view = close_kept(kept);
+  }
+
+  void read_solver_choice(const YAML::Node& v) {
+    if (!v.IsMap()) fail(v, "'solver_choice' maps robot names to solver ids");
+    check_unique_keys(v);
+    for (const auto& kv : v)
+      cell_.solver_choice[kv.first.Scalar()] = scalar(kv.second, "solver_choice");
+  }
+
+  void read_paths(const YAML::Node& list) {
+    if (list.IsNull()) return;
+    if (!list.IsSequence()) fail(list, "'paths' is a list of paths");
+    std::set<std::string> path_names;
+    for (const YAML::Node& p : list) {
+      if (!p.IsMap()) fail(p, "a path is a map {name, robot, moves}");
+      check_unique_keys(p);
+      Path path;
+      const YAML::Node name = p["name"];
+      if (!name) fail(p, "path without a 'name'");
+      path.name = scalar(name, "name");
+      if (path.name.empty()) fail(name, "a path needs a non-empty 'name'");
+      if (!path_names.insert(path.name).second) fail(name, "a path named '" + path.name + "' exists already");
+      const std::string what = "path '" + path.name + "'";
+      std::string kept;
+      for (const auto& kv : p) {
+        const std::string key = kv.first.Scalar();
+        if (key == "name") continue;
+        if (key == "robot") {
+          path.robot = scalar(kv.second, "robot");
+          if (!names_.count(path.robot)) fail(kv.second, what + ", field 'robot': no object named '" + path.robot + "'");
+        } else if (key == "moves") {
+          read_moves(kv.second, path, what);
+        } else {
+          append_kept(kept, kv.first, kv.second);
+        }
+      }
+      if (!kept.empty()) cell_.kept.paths[path.name] = close_kept(kept);
+      cell_.paths.push_back(std::move(path));
+    }
+  }
+
+  void read_moves(const YAML::Node& list, Path& path, const std::string& what) {
+    if (list.IsNull()) return;
+    if (!list.IsSequence()) fail(list, what + ": 'moves' is a list of moves");
+    for (const YAML::Node& m : list) {
+      const std::string where = what + ", move " + std::to_string(path.moves.size() + 1);
+      if (!m.IsMap()) fail(m, where + ": a move is a map {target, type, speed, zone, ...}");
+      check_unique_keys(m);
+      PathMove move;
+      bool has_target = false;
+      std::string kept;
+      for (const auto& kv : m) {
+        const std::string key = kv.first.Scalar();
+        const YAML::Node& v = kv.second;
+        const std::string field = where + ", field '" + key + "': ";
+        auto number = [&](double min) {
+          const auto d = v.IsScalar() ? io_detail::parse_number(v.Scalar()) : std::nullopt;
+          if (!d || *d < min) fail(v, field + "expected a number >= " + io_detail::format_number(min));
+          return *d;
+        };
+        auto target = [&]() {
+          std::string t = scalar(v, key);
+          if (!names_.count(t)) fail(v, field + "no target point named '" + t + "'");
+          return t;
+        };
+        if (key == "target") {
+          move.target = target();
+          has_target = true;
+        } else if (key == "type") {
+          const auto t = v.IsScalar() ? parse_move_type(v.Scalar()) : std::nullopt;
+          if (!t) fail(v, field + "one of joint, linear, circular");
+          move.type = *t;
+        } else if (key == "speed") {
+          move.speed = number(0.0);
+          if (move.speed <= 0.0) fail(v, field + "a speed must be greater than 0");
+        } else if (key == "zone") {
+          move.zone_mm = number(0.0);
+        } else if (key == "via") {
+          move.via = target();
+        } else if (key == "tool" || key == "user_frame") {
+          const auto n = v.IsScalar() ? io_detail::parse_integer(v.Scalar()) : std::nullopt;
+          if (!n || *n < 0 || *n > 1000) fail(v, field + "a whole number 0..1000");
+          (key == "tool" ? move.tool : move.user_frame) = static_cast<int>(*n);
+        } else if (key == "comment") {
+          move.comment = v.IsNull() ? std::string() : scalar(v, key);
+        } else {
+          append_kept(kept, kv.first, v);
+        }
+      }
+      if (!has_target) fail(m, where + ": a move needs a 'target'");
+      if (move.type == MoveType::circular && move.via.empty())
+        fail(m, where + ": a circular move needs a 'via' target point");
+      if (!kept.empty()) cell_.kept.moves[{path.name, path.moves.size()}] = close_kept(kept);
+      path.moves.push_back(std::move(move));
+    }
+  }
+
+  std::string_view source_;
+  const Registry& registry_;
+  std::vector<std::string>* warnings_;
+  WorkCell cell_;
+  YAML::Node paths_node_;
+  std::unordered_set<std::string> names_;
+};
+
+}  // namespace
+
+Expected<WorkCell> parse_work_cell(std::string_view yaml, std::string_view source_name,
+                                   const Registry& registry, std::vector<std::string>* warnings) {
+  std::vector<std::string> local;
+  try {
+    CellReader reader(source_name, registry, &local);
+    WorkCell cell = reader.read(yaml);
+    if (warnings) warnings->insert(warnings->end(), local.begin(), local.end());
+    return cell;
+  } catch (const ReadError& e) {
+    return Error{e.message};
+  } catch (const YAML::Exception& e) {
+    return Error{std::string(source_name) + ":" + std::to_string(e.mark.line + 1) + ":" +
+                 std::to_string(e.mark.column + 1) + ": " + e.msg};
+  } catch (const std::exception& e) {
+    return Error{std::string(source_name) + ": " + e.what()};
+  }
+}
+
+Expected<WorkCell> load_work_cell(const std::filesystem::path& path, const Registry& registry,
+                                  std::vector<std::string>* warnings) {
+  Expected<std::string> text = read_file(path);
+  if (!text) return text.error();
+  Expected<WorkCell> cell = parse_work_cell(*text, path.string(), registry, warnings);
+  if (cell) cell->source = path;
+  return cell;
+}
+
+}  // namespace ukms

@@ -1,0 +1,26 @@
+#pragma once
+// The registry the io tests load cells with: every plugin built in this tree.
+
+#include <doctest/doctest.h>
+
+#include "ukms/plugin/registry.hpp"
+
+namespace ukms::test {
+
+inline const Registry& built_plugins() {
+  static Registry* registry = [] {
+    auto* r = new Registry();  // never destroyed: lives as long as the test process
+    PluginSearch search;
+    search.directories = {UKMS_PLUGIN_DIR};
+    search.default_locations = false;
+    r->discover(search);
+    return r;
+  }();
+  return *registry;
+}
+
+inline std::string example_path(const char* name) {
+  return std::string(UKMS_SOURCE_DIR) + "/examples/" + name;
+}
+
+}  // namespace ukms::test
