@@ -38,7 +38,8 @@ LintResult lint_kuka_krl(const std::vector<ExportedFile>& files, const LintOptio
   std::set<std::string> src_names, dat_names, called;
   std::map<std::string, std::vector<LintMove>> moves_by;
   std::map<std::string, std::vector<std::string>> calls_by;
-  std::map<std::string, std::string> main_file;
+  struct FirstMotion { std::string file; int line = 0; bool ptp = false; };
+  std::map<std::string, FirstMotion> first_motion_of;
 
   for (const ExportedFile& f : files) {
     const bool src = f.name.size() > 4 && f.name.substr(f.name.size() - 4) == ".src";
@@ -102,6 +103,7 @@ LintResult lint_kuka_krl(const std::vector<ExportedFile>& files, const LintOptio
       }
       if (t.empty() || starts_with(detail::trim(t), ";")) continue;
       if (t == "  BAS (#INITMOV, 0)" || t == "  PTP $AXIS_ACT") {
+        if (t == "  PTP $AXIS_ACT" && first_motion) first_motion_of[upper(base)] = {f.name, ln, true};
         if (t == "  PTP $AXIS_ACT") first_motion = false;
         continue;
       }
@@ -127,7 +129,7 @@ LintResult lint_kuka_krl(const std::vector<ExportedFile>& files, const LintOptio
         continue;
       }
       if (std::regex_match(t, m, motion_re)) {
-        if (first_motion && main_file.empty() && m[1] != "PTP") add(r, f.name, ln, "kuka.bco", "the first motion must be a PTP (BCO run)");
+        if (first_motion) first_motion_of[upper(base)] = {f.name, ln, m[1] == "PTP"};
         first_motion = false;
         LintMove mv;
         mv.file = base;
@@ -157,6 +159,8 @@ LintResult lint_kuka_krl(const std::vector<ExportedFile>& files, const LintOptio
     for (const std::string& c : calls) if (!src_names.count(c)) add(r, prog + ".src", 0, "kuka.call", c + "(): no such program among the files");
   for (const std::string& s : src_names) {
     if (called.count(s)) continue;
+    if (auto it = first_motion_of.find(s); it != first_motion_of.end() && !it->second.ptp)
+      add(r, it->second.file, it->second.line, "kuka.bco", "the first motion must be a PTP (BCO run)");
     for (const LintMove& mv : moves_by[s]) r.moves.push_back(mv);
     for (const std::string& c : calls_by[s]) for (const LintMove& mv : moves_by[c]) r.moves.push_back(mv);
   }

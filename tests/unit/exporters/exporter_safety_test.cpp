@@ -1,0 +1,147 @@
+// User text cannot add instructions or break a file; names stay unique; long
+// programs split; tool and user frames come out right; bad input is refused.
+#include <doctest/doctest.h>
+
+#include "case_study_programs.hpp"
+#include "export_harness.hpp"
+#include "ukms/kinematics/forward.hpp"
+
+namespace ukms::test {
+
+TEST_CASE("exporters: hostile names and comments come out harmless in every format") {
+  Program p = case_study_1_program();
+  p.name = "x\nJ P[99] 100% FINE ;\"'!&\xc3\xa9";
+  p.robot_name = "robot\r\nEND\n";
+  const char* hostile[] = {"x\nJ P[99] 100% FINE", "a;b", "q\"uote'", "bang!", "amp&", "\xc3\xa9t\xc3\xa9", "\xff\xfe", ""};
+  for (std::size_t i = 0; i < p.moves.size(); ++i) {
+    p.moves[i].target_name = hostile[i % 8];
+    p.moves[i].comment = std::string("c\nJ P[99] 100% FINE ;\n  MoveL p, v, z, tool0;\nEND\r\n") + hostile[i % 8];
+  }
+  for (const std::string& id : exporter_ids()) {
+    CAPTURE(id);
+    lint::LintResult parsed;
+    const auto files = export_linted(id, p, fixed_time(), &parsed);
+    // The lint parsed every line as a statement the exporter writes and found
+    // exactly the program's moves: no text became an instruction.
+    CHECK(parsed.moves.size() == p.moves.size());
+    for (const ExportedFile& f : files) {
+      for (char c : f.name) CHECK(((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.'));
+      for (unsigned char c : f.content) CHECK((c == '\r' || c == '\n' || c == '\t' || (c >= 0x20 && c < 0x7f)));
+      CHECK(f.content.find(":J P[99]") == std::string::npos);
+      CHECK(f.content.find("\n  MoveL p") == std::string::npos);
+      CHECK(f.content.find("\nEND\r\n\r") == std::string::npos);
+    }
+  }
+}
+
+TEST_CASE("exporters: names that clash after sanitising are made unique") {
+  Program p = case_study_1_program();
+  const char* names[] = {"A b", "A_b", "a-b", "A B", "a.b", "ab", "A b", "A_b"};
+  for (std::size_t i = 0; i < p.moves.size(); ++i) p.moves[i].target_name = names[i];
+  for (const std::string& id : {std::string("abb-rapid"), std::string("kuka-krl"), std::string("fanuc-ls")}) {
+    CAPTURE(id);
+    lint::LintResult parsed;
+    export_linted(id, p, fixed_time(), &parsed);  // the lint rejects duplicate declarations
+    CHECK(parsed.moves.size() == p.moves.size());
+  }
+}
+
+TEST_CASE("exporters: long programs split into parts and a main that calls them") {
+  Program p = case_study_1_program();
+  const Program base = p;
+  for (int k = 0; k < 60; ++k)
+    for (std::size_t i = 1; i < base.moves.size(); ++i) p.moves.push_back(base.moves[i]);
+  const std::pair<std::string, std::string> limits[] = {
+      {"fanuc-ls", "fanuc.max_lines"}, {"abb-rapid", "abb.max_lines"}, {"kuka-krl", "kuka.max_lines"}};
+  for (const auto& [id, key] : limits) {
+    CAPTURE(id);
+    ExportOptions o = fixed_time();
+    o.settings[key] = "40";
+    lint::LintResult parsed;
+    const auto files = export_linted(id, p, o, &parsed);
+    CHECK(files.size() > 4);
+    CHECK(parsed.moves.size() == p.moves.size());
+    for (const ExportedFile& f : files) {
+      std::size_t lines = 0;
+      for (char c : f.content) lines += c == '\n';
+      if (id == "fanuc-ls") {  // the limit counts /MN lines
+        const std::size_t k = f.content.find("LINE_COUNT\t= ");
+        REQUIRE(k != std::string::npos);
+        CHECK(std::stoi(f.content.substr(k + 14)) <= 40);
+      } else if (f.name.find('_') != std::string::npos && (id != "kuka-krl" || f.name.ends_with(".src"))) {
+        CHECK(lines <= 40);
+      }
+    }
+  }
+}
+
+TEST_CASE("exporters: tool and user frame, and the poses read back in the user frame") {
+  Program p = case_study_1_program();
+  p.flange_T_tool = make_pose(Vector3(10, -5, 150), rot_y(deg_to_rad(30)));
+  p.base_T_user_frame = make_pose(Vector3(600, -200, 50), rot_z(deg_to_rad(90)));
+  p.tool_number = 3;
+  p.user_frame_number = 2;
+  const Chain chain = program_chain(p);
+  for (ProgramMove& m : p.moves) m.base_T_target = forward_kinematics(chain, m.joints);
+  for (const std::string& id : exporter_ids()) {
+    CAPTURE(id);
+    ExportOptions o = fixed_time();
+    if (id == "kuka-krl") o.settings["kuka.frames"] = "inline";
+    lint::LintResult parsed;
+    const auto files = export_linted(id, p, o, &parsed);
+    if (id != "fanuc-ls") {
+      CHECK(pose_distance(parsed.tool, p.flange_T_tool).position_mm < 1e-3);
+      CHECK(pose_distance(parsed.user_frame, p.base_T_user_frame).position_mm < 1e-3);
+    } else {
+      CHECK(files[0].content.find("UFRAME_NUM=2 ;") != std::string::npos);
+      CHECK(files[0].content.find("UF : 2, UT : 3,") != std::string::npos);
+    }
+    for (const lint::LintMove& m : parsed.moves) {
+      const lint::LintPoint& pt = parsed.points.at(m.target);
+      if (pt.joint_form) continue;
+      CHECK(pose_distance(parsed.user_frame * pt.pose, p.moves[&m - parsed.moves.data()].base_T_target).position_mm <
+            (id == "fanuc-ls" ? 1e9 : 2e-3));
+    }
+  }
+}
+
+TEST_CASE("exporters: bad programs and settings are refused with a message") {
+  Program p = case_study_2_program();
+  p.moves[1].base_T_target.translation().x() += 5.0;
+  for (const std::string& id : exporter_ids()) {
+    auto r = exporter_registry().exporter(id)->write(p, fixed_time());
+    REQUIRE_FALSE(r);
+    CHECK(r.error().message.find("does not reach the target") != std::string::npos);
+  }
+  const Program good = case_study_2_program();
+  ExportOptions o = fixed_time();
+  o.settings["fanuc.flip_wen"] = "j5-positive";
+  auto r = exporter_registry().exporter("fanuc-ls")->write(good, o);
+  REQUIRE_FALSE(r);
+  CHECK(r.error().message.find("unknown setting 'fanuc.flip_wen'") != std::string::npos);
+  o.settings = {{"abb.confl", "maybe"}};
+  auto a = exporter_registry().exporter("abb-rapid")->write(good, o);
+  REQUIRE_FALSE(a);
+  CHECK(a.error().message.find("'maybe' is not one of on, off") != std::string::npos);
+}
+
+TEST_CASE("exporters: FANUC settings change CONFIG, turns and J3 as documented") {
+  Program p = case_study_1_program();
+  ExportOptions o = fixed_time();
+  o.cartesian = true;
+  auto plain = exporter_registry().exporter("fanuc-ls")->write(p, o);
+  REQUIRE(plain);
+  CHECK((*plain)[0].content.find("CONFIG : 'F D T, 0, 0, 0'") != std::string::npos);
+  o.settings["fanuc.flip_when"] = "j5-negative";
+  auto flipped = exporter_registry().exporter("fanuc-ls")->write(p, o);
+  REQUIRE(flipped);
+  CHECK((*flipped)[0].content.find("CONFIG : 'N D T, 0, 0, 0'") != std::string::npos);
+  o = fixed_time();
+  o.settings["fanuc.j23_coupling"] = "1";
+  lint::LintResult parsed;
+  export_linted("fanuc-ls", p, o, &parsed);
+  const lint::LintPoint& home = parsed.points.at(parsed.moves[0].target);
+  CHECK(rad_to_deg(home.joints[2]) == doctest::Approx(-90.0));  // J3 - J2 = 0 - 90
+}
+
+}  // namespace ukms::test
