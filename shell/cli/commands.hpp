@@ -19,5 +19,6 @@ std::span<const Command> commands();
 
 // One function per command, each in cmd_<name>.cpp.
 int run_plugins(Context&);
+int run_export(Context&);
 
 }  // namespace ukms::cli

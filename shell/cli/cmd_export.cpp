@@ -1,0 +1,114 @@
+// ukms export CELL --format ID [--path NAME] -o DIR [--cartesian] [--set KEY=VALUE]...
+// Writes the program files of a path in a controller's language. An unknown
+// --format lists the formats the loaded plugins provide. Files are written
+// atomically; nothing is written when the export fails.
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "ukms/io/atomic_file.hpp"
+#include "ukms/io/cell_file.hpp"
+#include "ukms/motion/program_builder.hpp"
+
+namespace ukms::cli {
+namespace {
+
+void list_formats(Context& ctx, std::ostream& out) {
+  out << "formats:\n";
+  for (const Exporter* e : ctx.registry->exporters()) {
+    out << "  " << e->id() << "\t" << e->label() << "\n";
+  }
+}
+
+}  // namespace
+
+int run_export(Context& ctx) {
+  if (int rc = ctx.load_plugins(); rc != kExitOk) return rc;
+  const auto format = ctx.args.value("--format");
+  const Exporter* exporter = format ? ctx.registry->exporter(*format) : nullptr;
+  if (!exporter) {
+    if (format) *ctx.err << ctx.program << ": unknown format '" << *format << "'\n";
+    else *ctx.err << ctx.program << ": --format is required\n";
+    list_formats(ctx, *ctx.err);
+    return kExitUsage;
+  }
+  if (ctx.args.positional.size() != 1) {
+    *ctx.err << ctx.program << ": expected one CELL file\n";
+    return kExitUsage;
+  }
+  const auto out_dir = ctx.args.value("-o");
+  if (!out_dir) {
+    *ctx.err << ctx.program << ": -o DIR is required\n";
+    return kExitUsage;
+  }
+  ExportOptions options;
+  options.cartesian = ctx.args.flag("--cartesian");
+  if (const auto* sets = ctx.args.values("--set"))
+    for (const std::string& s : *sets) {
+      const auto eq = s.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        *ctx.err << ctx.program << ": --set '" << s << "' is not KEY=VALUE\n";
+        return kExitUsage;
+      }
+      options.settings[s.substr(0, eq)] = s.substr(eq + 1);
+    }
+  if (auto t = ctx.args.value("--timestamp")) options.timestamp = *t;
+
+  std::vector<std::string> warnings;
+  auto cell = load_work_cell(ctx.args.positional[0], *ctx.registry, &warnings);
+  for (const std::string& w : warnings) *ctx.err << ctx.program << ": warning: " << w << "\n";
+  if (!cell) {
+    *ctx.err << ctx.program << ": " << cell.error().message << "\n";
+    return kExitInput;
+  }
+  const Path* path = nullptr;
+  if (auto name = ctx.args.value("--path")) {
+    path = cell->find_path(*name);
+    if (!path) {
+      *ctx.err << ctx.program << ": no path '" << *name << "' in " << ctx.args.positional[0] << " (paths:";
+      for (const Path& p : cell->paths) *ctx.err << " " << p.name;
+      *ctx.err << ")\n";
+      return kExitInput;
+    }
+  } else if (cell->paths.size() == 1) {
+    path = &cell->paths[0];
+  } else {
+    *ctx.err << ctx.program << ": the cell has " << cell->paths.size() << " paths; choose one with --path\n";
+    return kExitUsage;
+  }
+  auto program = make_program(*cell, *path, *ctx.registry);
+  if (!program) {
+    *ctx.err << ctx.program << ": path '" << path->name << "': " << program.error().message << "\n";
+    return kExitNoSolution;
+  }
+  auto files = exporter->write(*program, options);
+  if (!files) {
+    *ctx.err << ctx.program << ": " << exporter->id() << ": " << files.error().message << "\n";
+    return kExitInput;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(*out_dir, ec);
+  if (ec) {
+    *ctx.err << ctx.program << ": cannot create '" << *out_dir << "': " << ec.message() << "\n";
+    return kExitInput;
+  }
+  nlohmann::json written = nlohmann::json::array();
+  for (const ExportedFile& f : *files) {
+    const std::filesystem::path target = std::filesystem::path(*out_dir) / f.name;
+    if (Status s = write_file_atomically(target, f.content); !s) {
+      *ctx.err << ctx.program << ": " << s.message() << "\n";
+      return kExitInput;
+    }
+    written.push_back({{"file", target.string()}, {"bytes", f.content.size()}});
+    if (!ctx.json) *ctx.out << target.string() << "  (" << f.content.size() << " bytes)\n";
+  }
+  if (ctx.json)
+    *ctx.out << nlohmann::json{{"format", std::string(exporter->id())}, {"path", path->name},
+                               {"moves", program->moves.size()}, {"files", written}}
+                    .dump(2)
+             << "\n";
+  return kExitOk;
+}
+
+}  // namespace ukms::cli
