@@ -6,6 +6,17 @@ std::span<const Command> commands() {
   static const std::vector<Command> kCommands{
       {"plugins", "list loaded plugins, what each provides, and rejected candidates",
        "ukms plugins [--inspect FILE] [--json]", {{"--inspect", 1, false}}, &run_plugins},
+      {"fk", "tool pose for given joints, in the robot base frame and the world",
+       "ukms fk CELL [--robot NAME] --joints J1..Jn [--convention ID] [--controller] [--json]",
+       {{"--robot", 1, false}, {"--joints", -1, false}, {"--convention", 1, false}, {"--controller", 0, false}},
+       &run_fk},
+      {"ik", "every joint solution for a tool pose, with configuration and flags",
+       "ukms ik CELL [--robot NAME] --pose X Y Z A B C [--convention thesis] [--solver ID]\n"
+       "       [--seed J1..Jn] [--nearest] [--sort] [--within-limits] [--all-turns] [--world] [--controller] [--json]",
+       {{"--robot", 1, false}, {"--pose", -1, false}, {"--convention", 1, false}, {"--solver", 1, false},
+        {"--seed", -1, false}, {"--nearest", 0, false}, {"--sort", 0, false}, {"--within-limits", 0, false},
+        {"--all-turns", 0, false}, {"--world", 0, false}, {"--controller", 0, false}},
+       &run_ik},
       {"export", "write a path as a robot program (FANUC .LS, ABB RAPID, KUKA KRL, URScript)",
        "ukms export CELL --format ID [--path NAME] -o DIR [--cartesian] [--set KEY=VALUE]... [--timestamp T]",
        {{"--format", 1, false}, {"--path", 1, false}, {"-o", 1, false}, {"--cartesian", 0, false},

@@ -33,6 +33,7 @@ std::string describe(ReachLimit limit, double distance) {
 
 // Why branches are missing; empty when all eight exist.
 std::string reach_message(const GpfSolutions& raw) {
+  if (raw.limit[0] == ReachLimit::none && raw.limit[1] == ReachLimit::none) return {};
   const bool same = raw.limit[0] == raw.limit[1] && raw.out_of_reach_mm[0] == raw.out_of_reach_mm[1];
   if (raw.count == 0 && same) return "target out of reach: " + describe(raw.limit[0], raw.out_of_reach_mm[0]);
   std::string msg;

@@ -6,16 +6,28 @@
 namespace ukms::numeric {
 namespace {
 
-// Damping floor: start, bounds and the factor it moves by after each step.
-constexpr double kFloorStart = 1e-3;
+// Damping lambda = kErrorShare * E + floor (Sugihara's W_N = E I + w with E scaled
+// down: from random starts the full E over-damps the first steps). The floor starts
+// at kFloorStart, shrinks by kFloorShrink after a step that lowered E and grows by
+// kFloorGrow after one that did not. Tuned on UR5, IRB6400 and iiwa14 for the fewest
+// iterations per solution from random starts.
+constexpr double kErrorShare = 0.1;
+constexpr double kFloorStart = 1e-2;
 constexpr double kFloorMin = 1e-12;
 constexpr double kFloorMax = 1e6;
-constexpr double kFloorShrink = 0.1;
+constexpr double kFloorShrink = 0.3;
 constexpr double kFloorGrow = 10.0;
 // A step that lowers E by less than this fraction counts as no progress; this many
 // in a row (accepted or rejected) mean a local minimum or a limit.
 constexpr double kProgressFraction = 1e-3;
 constexpr int kStallSteps = 6;
+// Slow progress: E must fall below kWindowDrop of its value kWindow iterations ago,
+// else a restart is the faster way to a solution.
+constexpr int kWindow = 10;
+constexpr double kWindowDrop = 0.5;
+// A step shortened to less than this share to stop a joint at its limit is taken in
+// full instead, with that joint stopped at the limit (then frozen next iteration).
+constexpr double kMinFraction = 0.3;
 // A joint this close to a limit is "at" it (rad or mm).
 constexpr double kAtLimit = 1e-10;
 
@@ -54,13 +66,17 @@ class LocalSearch {
     SearchEnd end = SearchEnd::iteration_limit;
     double floor = kFloorStart;
     int no_progress = 0;
+    constexpr int kHistory = 16;  // E of the last iterations, for the slow-progress test
+    static_assert(kHistory > kWindow);
+    double history[kHistory];
+    history[1 % kHistory] = cur.cost;
     while (true) {
       if (converged(cur)) {
         end = SearchEnd::converged;
         break;
       }
       if (evaluations >= max_iterations) break;
-      if (deadline.passed()) {
+      if (evaluations % 4 == 0 && deadline.passed()) {  // the clock costs ~20 ns
         end = SearchEnd::deadline;
         break;
       }
@@ -79,7 +95,10 @@ class LocalSearch {
         ++no_progress;
         floor *= kFloorGrow;
       }
-      if (no_progress >= kStallSteps || floor > kFloorMax) {
+      history[evaluations % kHistory] = cur.cost;
+      const bool slow = evaluations > kWindow &&
+                        cur.cost > kWindowDrop * history[(evaluations - kWindow) % kHistory];
+      if (no_progress >= kStallSteps || floor > kFloorMax || slow) {
         end = SearchEnd::stalled;
         break;
       }
@@ -158,18 +177,19 @@ class LocalSearch {
     s.cost = 0.5 * s.e.squaredNorm();
   }
 
+  // True when v, or v moved by whole turns (revolute joints), lies within the limits.
   bool fits_by_turn(int i, double v) const {
-    const ProblemJoint& j = p_.joints[static_cast<std::size_t>(i)];
     if (p_.inside(i, v)) return true;
-    if (!j.revolute) return false;
-    return p_.inside(i, p_.place_in_limits(i, v));
+    if (!p_.joints[static_cast<std::size_t>(i)].revolute) return false;
+    const double placed = p_.place_in_limits(i, v);
+    return p_.inside(i, placed) && std::abs(std::remainder(placed - v, 2.0 * kPi)) < 1e-9;
   }
 
   // The next iterate from s, or false when no joint can move (all frozen at limits).
   bool step(const State& s, double floor, Vec& q_next) const {
     Mat A = s.J.transpose() * s.J;
     const Vec g = s.J.transpose() * s.e;
-    A.diagonal().array() += s.cost + floor;
+    A.diagonal().array() += kErrorShare * s.cost + floor;
     Vec delta = A.llt().solve(g);
 
     // Freeze joints at a limit that the step pushes outwards, then solve again.
@@ -210,6 +230,7 @@ class LocalSearch {
       const double bound = v < j.min ? j.min : j.max;
       fraction = std::min(fraction, std::max(0.0, (bound - s.q[i]) / dq));
     }
+    if (fraction < kMinFraction) fraction = 1.0;
     q_next = s.q;
     for (int i = 0; i < n_; ++i) {
       if (frozen[i]) continue;

@@ -1,9 +1,11 @@
 #pragma once
 // One local search: damped least squares (Levenberg-Marquardt) from one start,
-// with Sugihara's damping (T-RO 27(5), 2011): lambda = E(q) + w, E = 1/2 e^T W e,
-// so the step is Newton-like as the error vanishes and stays bounded when the
-// target is out of reach. The small floor w adapts: it shrinks after a step that
-// lowered E and grows after one that did not (that step is rejected).
+// with Sugihara's damping (T-RO 27(5), 2011): lambda = c E(q) + w, E = 1/2 e^T W e
+// (position error over the length scale, orientation error in rad), so the step is
+// Newton-like as the error vanishes and stays bounded when the target is out of
+// reach. The small floor w adapts: it shrinks after a step that lowered E and grows
+// after one that did not (that step is rejected). A search that stops making
+// progress ends early ("stalled") so the caller can restart elsewhere.
 //
 // Joint limits hold at every iterate: a joint at its limit that the step pushes
 // outwards is frozen and the step is recomputed with the others (the error is

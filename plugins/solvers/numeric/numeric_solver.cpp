@@ -17,14 +17,19 @@ namespace {
 // After a failed search from the seed, this many restarts stay near it (within
 // kNearSeedSpread) before the search spreads over the whole joint space.
 constexpr int kNearSeedRestarts = 2;
+// Nearest mode: searches near the seed after a solution on another arm or elbow
+// branch than the seed's, before that solution is returned.
+constexpr int kBranchRetries = 4;
+// ... when that solution is this close to the seed (rad or mm, any joint): tracking.
+constexpr double kTrackingRadius = 0.5;
 constexpr double kNearSeedSpread = 0.1;  // rad; prismatic joints: this share of the range
 // Weighted mode (no exact solution exists in general): stop after this many
 // searches in a row that did not improve the best pose error.
 constexpr int kWeightedPatience = 16;
 // Singularity flags: sine of the angle between the axes of joints 4 and 6, and the
-// wrist centre's distance from the axis of joint 1 (mm).
+// relative distance (of the lever's length) of the wrist centre from a singular plane.
 constexpr double kWristParallel = 1e-6;
-constexpr double kShoulderDistanceMm = 1e-6;
+constexpr double kSingularLength = 1e-9;
 
 std::string format(const char* fmt, double a, double b = 0.0) {
   char buffer[160];
@@ -83,37 +88,43 @@ class StartPoints {
   Random rng_;
 };
 
-std::uint32_t singularity_flags(const Chain& chain, const JointVector& q, const Configuration& c) {
-  if (!has_arm_elbow_wrist(chain)) return 0;
-  std::vector<Pose> frames;
+// Singularities of an arm with the A, E, W shape, where the indicators lose their
+// sign (configuration.hpp): the axes of joints 4 and 6 aligned (wrist), the wrist
+// centre on the plane of joint 2's axis through joint 1's axis (shoulder), the wrist
+// centre on the x-z plane of frame 2 (elbow: arm stretched or folded).
+std::uint32_t singularity_flags(const Chain& chain, const JointVector& q) {
+  thread_local std::vector<Pose> frames;  // per thread: the solver stays reentrant
   link_frames(chain, q, frames);
   std::uint32_t flags = 0;
-  // Joint i's axis is z of frame i-1: joints 4 and 6 are z3 and z5.
+  // Joint i's axis is z of frame i-1: joints 4 and 6 turn about z3 and z5.
   if (frames[3].linear().col(2).cross(frames[5].linear().col(2)).norm() < kWristParallel)
     flags |= kWristSingular;
   const Vector3 wc = frames[4].translation();
-  if (Vector3(wc.x(), wc.y(), 0.0).norm() < kShoulderDistanceMm || c.arm == 0) flags |= kShoulderSingular;
-  if (c.elbow == 0) flags |= kElbowSingular;
+  const Vector3 lever = wc - frames[1].translation();
+  if (std::abs(frames[1].linear().col(2).cross(lever).z()) <= kSingularLength * std::max(1.0, lever.norm()))
+    flags |= kShoulderSingular;
+  const Vector3 from2 = wc - frames[2].translation();
+  if (std::abs(frames[2].linear().col(1).dot(from2)) <= kSingularLength * std::max(1.0, from2.norm()))
+    flags |= kElbowSingular;
   return flags;
 }
 
-IkSolution make_solution(const Chain& chain, const JointVector& q) {
+IkSolution make_solution(const Chain& chain, const JointVector& q, bool label) {
   IkSolution s;
   s.joints = q;
   if (has_arm_elbow_wrist(chain)) {
-    s.configuration = configuration(chain, q);
-    s.flags = singularity_flags(chain, q, s.configuration);
+    s.flags = singularity_flags(chain, q);
+    // The wrapper labels every solution when it verifies them; else do it here.
+    if (label) s.configuration = configuration(chain, q);
   }
   return s;
 }
 
-bool leaves_branch(const std::optional<Configuration>& seed_branch, const Chain& chain,
-                   const JointVector& q) {
-  if (!seed_branch) return false;
-  const Configuration c = configuration(chain, q);
-  auto differs = [](int a, int b) { return a != 0 && b != 0 && a != b; };
-  return differs(seed_branch->arm, c.arm) || differs(seed_branch->elbow, c.elbow) ||
-         differs(seed_branch->wrist, c.wrist);
+// True when c has another arm or elbow indicator than the seed. The wrist indicator
+// W = sign(s . y5) flips where joint 6 passes +-90 deg, not between branches, so it
+// does not count.
+bool crosses_branch(const Configuration& seed, const Configuration& c) {
+  return (c.arm != 0 && c.arm != seed.arm) || (c.elbow != 0 && c.elbow != seed.elbow);
 }
 
 }  // namespace
@@ -142,14 +153,19 @@ IkResult NumericSolver::do_solve(const Chain& chain, const Pose& base_T_tool,
   const IkProblem problem = make_problem(chain, base_T_tool, options, position_only);
   const Deadline deadline = make_deadline(options.time_budget_s);
   StartPoints starts(problem, options.seed, options.random_seed);
-  std::optional<Configuration> seed_branch;
-  if (stay && has_arm_elbow_wrist(chain)) seed_branch = configuration(chain, *options.seed);
 
   SolutionSet found(chain, options);
-  std::optional<JointVector> nearest_solution;
+  std::optional<JointVector> nearest_solution, off_branch;
+  // Nearest mode: the seed's arm and elbow indicators, to prefer its branch.
+  std::optional<Configuration> seed_branch;
+  if (nearest && options.seed && has_arm_elbow_wrist(chain)) {
+    const Configuration c = configuration(chain, *options.seed);
+    if (c.arm != 0 && c.elbow != 0) seed_branch = c;
+  }
+  int retries_left = -1;  // searches near the seed left once off_branch is set
   SearchResult best;
   best.cost = std::numeric_limits<double>::infinity();
-  int searches = 0, without_improvement = 0, branch_jumps = 0;
+  int searches = 0, without_improvement = 0;
   bool out_of_time = false;
   while (true) {
     if (searches > 0 && searches > options.max_restarts) break;
@@ -157,7 +173,8 @@ IkResult NumericSolver::do_solve(const Chain& chain, const Pose& base_T_tool,
       out_of_time = true;
       break;
     }
-    const JointVector start = searches == 0 ? starts.first() : starts.restart(searches, stay);
+    const JointVector start =
+        searches == 0 ? starts.first() : starts.restart(searches, stay || off_branch.has_value());
     const SearchResult r = local_search(problem, start, options.max_iterations, deadline);
     ++searches;
     result.iterations += r.iterations;
@@ -168,11 +185,21 @@ IkResult NumericSolver::do_solve(const Chain& chain, const Pose& base_T_tool,
       ++without_improvement;
     }
     if (r.end == SearchEnd::converged) {
-      if (leaves_branch(seed_branch, chain, r.q)) {
-        ++branch_jumps;
-      } else if (nearest) {
-        nearest_solution = r.q;
-        break;
+      if (nearest) {
+        // Near a shoulder or elbow singularity the neighbouring branch's solution is
+        // close to the seed too: when the search from the seed (or a retry near it)
+        // ends there, look again near the seed before settling for it.
+        const bool tracking = (searches == 1 || off_branch.has_value()) && seed_branch &&
+                              found.turn_free_gap(r.q, *options.seed) <= kTrackingRadius;
+        if (!(tracking && crosses_branch(*seed_branch, configuration(chain, r.q)))) {
+          nearest_solution = r.q;
+          break;
+        }
+        if (!off_branch) {
+          off_branch = r.q;
+          retries_left = kBranchRetries;
+          continue;
+        }
       } else {
         found.add(r.q);
         if (found.size() >= options.max_solutions) break;
@@ -182,18 +209,20 @@ IkResult NumericSolver::do_solve(const Chain& chain, const Pose& base_T_tool,
       out_of_time = true;
       break;
     }
+    if (retries_left > 0 && --retries_left == 0) break;  // settle for off_branch
     if (weighted && without_improvement >= kWeightedPatience) break;
   }
+  if (!nearest_solution && off_branch) nearest_solution = off_branch;
   result.restarts = searches - 1;
   result.best_position_error_mm = best.position_error_mm;
   result.best_orientation_error_rad = best.orientation_error_rad;
 
   if (nearest_solution) {
-    result.solutions.push_back(make_solution(chain, *nearest_solution));
+    result.solutions.push_back(make_solution(chain, *nearest_solution, !options.verify));
   } else {
     const JointVector reference = options.seed ? *options.seed : starts.first();
     for (const SolutionSet::Entry& e : found.sorted(reference)) {
-      IkSolution s = make_solution(chain, e.q);
+      IkSolution s = make_solution(chain, e.q, false);
       s.configuration = e.configuration;
       result.solutions.push_back(std::move(s));
     }
@@ -202,8 +231,8 @@ IkResult NumericSolver::do_solve(const Chain& chain, const Pose& base_T_tool,
   if (!result.solutions.empty()) {
     result.status = IkStatus::ok;
     if (position_only)
-      result.message = "position only: the orientation is not matched" +
-                       format(" (the best search ends %.6g rad from the target orientation)",
+      result.message = "position only: the orientation is not matched (the first solution's is " +
+                       format("%.6g rad from the target's)",
                               pose_distance(forward_kinematics(chain, result.solutions.front().joints),
                                             base_T_tool)
                                   .orientation_rad);
@@ -214,20 +243,20 @@ IkResult NumericSolver::do_solve(const Chain& chain, const Pose& base_T_tool,
   }
 
   result.status = IkStatus::no_convergence;
+  if (best.q.size() == chain.dof() && best.q.allFinite()) result.best_joints = best.q;
   const std::string budget = out_of_time ? "the time budget ran out"
                                          : "the restart budget ran out";
   const std::string searched = " after " + std::to_string(searches) + " searches (" +
                                std::to_string(result.iterations) + " iterations; " + budget + ")";
   if (weighted) {
-    // The closest pose is the answer a caller of the weighted mode wants to see.
-    result.solutions.push_back(make_solution(chain, best.q));
     result.message = "a " + std::to_string(chain.dof()) +
                      "-joint chain cannot match every 6D pose: the closest pose found is " +
                      format("%.6g mm and %.6g rad", best.position_error_mm, best.orientation_error_rad) +
-                     " from the target (set position_only to match the position alone)";
-  } else if (branch_jumps > 0) {
-    result.message = "no solution on the seed's branch" + searched + "; " +
-                     std::to_string(branch_jumps) + " solutions on other branches were dropped";
+                     " from the target (result.best_joints; set position_only to match the position alone)";
+  } else if (stay) {
+    result.message = "no solution on the seed's branch (searched from the seed and near it only)" +
+                     searched + "; best pose error " + format("%.6g mm", best.position_error_mm) +
+                     (position_only ? std::string() : format(" and %.6g rad", best.orientation_error_rad));
   } else {
     result.message = "no solution within the tolerances" + searched + "; best pose error " +
                      format("%.6g mm", best.position_error_mm) +

@@ -13,8 +13,12 @@
 // Targets: the full pose; with position_only the position alone (the message says
 // the orientation was not matched). A chain of fewer than six joints without
 // position_only is solved in the weighted sense (IkOptions::orientation_weight_mm):
-// ok when the whole pose is matched, else no_convergence with the closest pose
-// found as the one solution and a message saying what it could not match.
+// ok when the whole pose is matched, else no_convergence, the closest pose found in
+// IkResult::best_joints and a message saying what it could not match.
+//
+// Failure: no_convergence with the best residual (IkResult::best_*), the budget
+// that ended the search and the number of searches in the message; invalid_input
+// for options out of range (the message names the field).
 
 #include "ukms/solve/ik_solver.hpp"
 

@@ -27,6 +27,16 @@ double SolutionSet::turn_free_distance(const JointVector& a, const JointVector& 
   return std::sqrt(sum);
 }
 
+double SolutionSet::turn_free_gap(const JointVector& a, const JointVector& b) const {
+  double worst = 0.0;
+  for (int i = 0; i < a.size(); ++i) {
+    double d = a[i] - b[i];
+    if (chain_.row(i).type == JointType::revolute) d = wrap_angle(d);
+    worst = std::max(worst, std::abs(d));
+  }
+  return worst;
+}
+
 bool SolutionSet::add(const JointVector& q) {
   const Configuration c = labelled_ ? configuration(chain_, q) : Configuration{};
   for (const Entry& e : entries_) {

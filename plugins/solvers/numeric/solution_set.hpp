@@ -30,6 +30,8 @@ class SolutionSet {
 
   /// Weighted joint distance with whole turns of revolute joints removed.
   double turn_free_distance(const JointVector& a, const JointVector& b) const;
+  /// The largest joint difference, whole turns of revolute joints removed.
+  double turn_free_gap(const JointVector& a, const JointVector& b) const;
 
  private:
   const Chain& chain_;

@@ -40,6 +40,9 @@ struct IkResult {
   /// Best pose error reached (numeric solvers on no_convergence).
   double best_position_error_mm = 0.0;
   double best_orientation_error_rad = 0.0;
+  /// The joint values (rad or mm) of that best residual, for a caller who wants the
+  /// closest pose anyway (numeric solvers on no_convergence; else empty). Never NaN.
+  JointVector best_joints;
 };
 
 }  // namespace ukms

@@ -1,0 +1,129 @@
+#include "cli_cell.hpp"
+
+#include <cstdio>
+#include <ostream>
+
+#include "ukms/io/cell_file.hpp"
+
+namespace ukms::cli {
+
+Pose CellRobot::world_T_base() const { return cell.scene.world_T_node(node) * chain().mount_T_base(); }
+
+int load_cell(Context& ctx, WorkCell& out) {
+  if (ctx.args.positional.empty()) {
+    *ctx.err << ctx.program << ": missing CELL (a work-cell or robot YAML file)\n";
+    return kExitUsage;
+  }
+  if (ctx.args.positional.size() > 1) {
+    *ctx.err << ctx.program << ": unexpected argument '" << ctx.args.positional[1] << "'\n";
+    return kExitUsage;
+  }
+  if (int rc = ctx.load_plugins(); rc != kExitOk) return rc;
+  std::vector<std::string> warnings;
+  auto cell = load_work_cell(ctx.args.positional[0], *ctx.registry, &warnings);
+  for (const std::string& w : warnings) *ctx.err << ctx.program << ": warning: " << w << "\n";
+  if (!cell) {
+    *ctx.err << ctx.program << ": " << cell.error().message << "\n";
+    return kExitInput;
+  }
+  out = std::move(*cell);
+  return kExitOk;
+}
+
+int load_cell_robot(Context& ctx, CellRobot& out) {
+  if (int rc = load_cell(ctx, out.cell); rc != kExitOk) return rc;
+  auto node = out.cell.robot_node(ctx.args.value("--robot").value_or(""));
+  if (!node) {
+    *ctx.err << ctx.program << ": " << (ctx.args.value("--robot") ? "--robot: " : "") << node.error().message << "\n";
+    return kExitInput;
+  }
+  out.node = *node;
+  out.robot = as_robot(out.cell.scene.object(*node));
+  out.name = out.cell.scene.name(*node);
+  return kExitOk;
+}
+
+int convention_option(Context& ctx, Convention& out, Convention fallback) {
+  out = fallback;
+  const auto id = ctx.args.value("--convention");
+  if (!id) return kExitOk;
+  if (auto c = parse_convention(*id)) {
+    out = *c;
+    return kExitOk;
+  }
+  std::string known;
+  for (Convention c : all_conventions()) known += (known.empty() ? "" : ", ") + std::string(to_string(c));
+  *ctx.err << ctx.program << ": --convention: unknown convention '" << *id << "' (known: " << known << ")\n";
+  return kExitInput;
+}
+
+int pose_option(Context& ctx, std::string_view option, Convention c, Pose& out) {
+  const auto* text = ctx.args.values(option);
+  if (!text) {
+    *ctx.err << ctx.program << ": missing " << option << "\n";
+    return kExitUsage;
+  }
+  auto values = parse_numbers(option, *text);
+  if (!values) {
+    *ctx.err << ctx.program << ": " << values.error().message << "\n";
+    return kExitInput;
+  }
+  auto pose = pose_from_values(c, *values);
+  if (!pose) {
+    *ctx.err << ctx.program << ": " << option << " (" << to_string(c) << "): " << pose.error().message << "\n";
+    return kExitInput;
+  }
+  out = *pose;
+  return kExitOk;
+}
+
+int joints_option(Context& ctx, std::string_view option, const Chain& chain, bool controller, JointVector& out) {
+  const auto* text = ctx.args.values(option);
+  if (!text) {
+    *ctx.err << ctx.program << ": missing " << option << "\n";
+    return kExitUsage;
+  }
+  auto values = parse_numbers(option, *text);
+  if (!values) {
+    *ctx.err << ctx.program << ": " << values.error().message << "\n";
+    return kExitInput;
+  }
+  if (static_cast<int>(values->size()) != chain.dof()) {
+    *ctx.err << ctx.program << ": " << option << ": the robot has " << chain.dof() << " joints, got "
+             << values->size() << " values\n";
+    return kExitInput;
+  }
+  JointVector q(chain.dof());
+  for (int i = 0; i < chain.dof(); ++i) {
+    const double v = (*values)[static_cast<std::size_t>(i)];
+    q[i] = chain.row(i).type == JointType::revolute ? deg_to_rad(v) : v;
+  }
+  out = controller ? chain.from_controller(q) : q;
+  return kExitOk;
+}
+
+std::vector<double> display_joints(const Chain& chain, const JointVector& q, bool controller) {
+  const JointVector v = controller ? chain.to_controller(q) : q;
+  std::vector<double> out;
+  for (int i = 0; i < v.size(); ++i) out.push_back(chain.row(i).type == JointType::revolute ? rad_to_deg(v[i]) : v[i]);
+  return out;
+}
+
+std::string fixed3(double v) {
+  if (std::abs(v) < 5e-4) v = 0.0;  // no "-0.000"
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+nlohmann::json matrix_json(const Pose& p) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < 4; ++c) row.push_back(p.matrix()(r, c));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace ukms::cli

@@ -1,0 +1,60 @@
+#pragma once
+// Shared helpers of the commands that work on a cell and one of its robots (fk, ik,
+// path, export, render): load plugins and the cell (or a robot-only YAML), pick the
+// robot, read joints and poses from options, print joints and poses. Every failure
+// prints "ukms <cmd>: ..." naming the argument and returns the exit code to use.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_context.hpp"
+#include "ukms/io/work_cell.hpp"
+#include "ukms/math/convention.hpp"
+#include "ukms/scene/robot.hpp"
+
+namespace ukms::cli {
+
+/// A loaded cell and the robot a command works on. Not movable (robot points into cell).
+struct CellRobot {
+  WorkCell cell;
+  NodeId node = kRootNode;
+  const Robot* robot = nullptr;
+  std::string name;
+
+  const Chain& chain() const { return robot->chain(); }
+  /// world_T_base: where the robot's DH frame 0 is in the world (mm).
+  Pose world_T_base() const;
+};
+
+/// Loads the plugins, then CELL (the first positional argument, a work cell or a
+/// robot-only YAML), printing load warnings to ctx.err. Exit code: kExitOk, kExitUsage
+/// (no CELL), kExitInput (file error, with file, line and field), kExitPlugin.
+int load_cell(Context& ctx, WorkCell& out);
+
+/// load_cell, then the robot named by --robot, or the only robot of the cell.
+int load_cell_robot(Context& ctx, CellRobot& out);
+
+/// --convention ID (default `fallback`); kExitInput with the known ids on a bad one.
+int convention_option(Context& ctx, Convention& out, Convention fallback = Convention::thesis);
+
+/// A pose from the values of `option` in convention `c` (mm and deg, see convention.hpp).
+int pose_option(Context& ctx, std::string_view option, Convention c, Pose& out);
+
+/// Joint values from the values of `option`: deg for revolute joints, mm for prismatic
+/// ones, exactly chain.dof() of them. With `controller` the values are controller
+/// values (the chain's joint map is undone). Returns kExitOk or kExitInput.
+int joints_option(Context& ctx, std::string_view option, const Chain& chain, bool controller, JointVector& out);
+
+/// Joint values for people and files: deg (revolute) or mm (prismatic), through the
+/// joint map when `controller`.
+std::vector<double> display_joints(const Chain& chain, const JointVector& q, bool controller = false);
+
+/// "12.345" with three decimals, the way pendants show numbers.
+std::string fixed3(double v);
+/// 4x4 row-major nested arrays.
+nlohmann::json matrix_json(const Pose& p);
+
+}  // namespace ukms::cli

@@ -1,0 +1,70 @@
+// ukms fk CELL [--robot NAME] --joints J1..Jn [--convention ID] [--controller] [--json]:
+// the tool pose for the given joints, in the robot base frame (DH frame 0) and in the
+// world, as x y z + angles in a convention (DESIGN.md section 5). Joints in deg (mm
+// for prismatic joints); --controller reads them as controller values (joint map).
+#include <ostream>
+
+#include "cli_cell.hpp"
+#include "commands.hpp"
+#include "ukms/kinematics/configuration.hpp"
+#include "ukms/kinematics/forward.hpp"
+
+namespace ukms::cli {
+namespace {
+
+std::string values_text(const std::vector<double>& v) {
+  std::string s;
+  for (double x : v) s += (s.empty() ? "" : " ") + fixed3(x);
+  return s;
+}
+
+std::string names_text(Convention c) {
+  std::string s;
+  for (std::string_view n : value_names(c)) s += (s.empty() ? "" : " ") + std::string(n);
+  return s;
+}
+
+}  // namespace
+
+int run_fk(Context& ctx) {
+  CellRobot target;
+  if (int rc = load_cell_robot(ctx, target); rc != kExitOk) return rc;
+  Convention convention;
+  if (int rc = convention_option(ctx, convention); rc != kExitOk) return rc;
+  const Chain& chain = target.chain();
+  const bool controller = ctx.args.flag("--controller");
+  JointVector q;
+  if (int rc = joints_option(ctx, "--joints", chain, controller, q); rc != kExitOk) return rc;
+
+  const Pose base_T_tool = forward_kinematics(chain, q);
+  const Pose world_T_tool = target.world_T_base() * base_T_tool;
+  const std::vector<double> pose = pose_to_values(convention, base_T_tool);
+  const std::vector<double> world_pose = pose_to_values(convention, world_T_tool);
+  const Configuration config = configuration(chain, q);
+  const int outside = chain.first_joint_outside_limits(q);
+
+  if (ctx.json) {
+    nlohmann::json out{{"robot", target.name},
+                       {"joints", display_joints(chain, q, controller)},
+                       {"base_T_tool", matrix_json(base_T_tool)},
+                       {"world_T_tool", matrix_json(world_T_tool)},
+                       {"pose", pose},
+                       {"world_pose", world_pose},
+                       {"convention", std::string(to_string(convention))}};
+    if (has_arm_elbow_wrist(chain))
+      out["config"] = {{"arm", config.arm}, {"elbow", config.elbow}, {"wrist", config.wrist}};
+    *ctx.out << out.dump(2) << "\n";
+  } else {
+    *ctx.out << "robot " << target.name << "\n"
+             << "joints (" << (controller ? "controller, " : "") << "deg/mm): "
+             << values_text(display_joints(chain, q, controller)) << "\n"
+             << "base  (" << to_string(convention) << ": " << names_text(convention) << "): " << values_text(pose) << "\n"
+             << "world (" << to_string(convention) << "): " << values_text(world_pose) << "\n";
+    if (has_arm_elbow_wrist(chain)) *ctx.out << "configuration A,E,W: " << to_string(config) << "\n";
+  }
+  if (outside >= 0)
+    *ctx.err << ctx.program << ": warning: joint " << outside + 1 << " is outside its limits\n";
+  return kExitOk;
+}
+
+}  // namespace ukms::cli
