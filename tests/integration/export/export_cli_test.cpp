@@ -1,0 +1,109 @@
+// `ukms export` end to end: the case-study cells in every format, through the lint,
+// against golden files (tests/golden/cells/, dates fixed with --timestamp); the
+// format list and the errors.
+#include <doctest/doctest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <sys/wait.h>
+
+#include "ukms/io/atomic_file.hpp"
+#include "ukms_lint/lint.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Run run(const std::string& args) {
+  const std::string cmd = std::string(UKMS_CLI) + " export " + args + " 2>&1";
+  Run r;
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string cell(const char* name) { return std::string(UKMS_SOURCE_DIR) + "/examples/" + name; }
+
+fs::path scratch(const std::string& name) {
+  fs::path d = fs::path(UKMS_BINARY_DIR) / "test-output" / "export" / name;
+  fs::remove_all(d);
+  return d;
+}
+
+const char* kFormats[] = {"fanuc-ls", "abb-rapid", "kuka-krl", "urscript"};
+
+}  // namespace
+
+TEST_CASE("ukms export: case study 1 in every format passes the lint and equals its golden files") {
+  const bool update = std::getenv("UKMS_UPDATE_GOLDEN") != nullptr;
+  for (const char* format : kFormats)
+    for (bool cartesian : {false, true}) {
+      CAPTURE(format);
+      CAPTURE(cartesian);
+      const fs::path out = scratch(std::string(format) + (cartesian ? "-c" : ""));
+      const Run r = run(cell("case_study_1.yaml") + " --format " + format + " -o " + out.string() +
+                        " --timestamp '2024-01-01 12:00:00'" + (cartesian ? " --cartesian" : ""));
+      REQUIRE_MESSAGE(r.code == 0, r.output);
+      std::vector<ukms::ExportedFile> files;
+      for (const auto& f : fs::directory_iterator(out)) files.push_back({f.path().filename().string(), *ukms::read_file(f.path())});
+      REQUIRE(!files.empty());
+      const ukms::lint::LintResult lint = ukms::lint::lint_files(format, files);
+      CHECK_MESSAGE(lint.ok(), lint.report());
+      CHECK(lint.moves.size() == 7);
+      const fs::path golden = fs::path(UKMS_SOURCE_DIR) / "tests/golden/cells" / format /
+                              (std::string("case_study_1") + (cartesian ? "_cartesian" : ""));
+      for (const ukms::ExportedFile& f : files) {
+        if (update) {
+          fs::create_directories(golden);
+          REQUIRE(ukms::write_file_atomically(golden / f.name, f.content));
+          continue;
+        }
+        auto g = ukms::read_file(golden / f.name);
+        REQUIRE_MESSAGE(g.has_value(), "missing golden " << (golden / f.name).string());
+        CHECK(*g == f.content);
+      }
+    }
+}
+
+TEST_CASE("ukms export: case study 2 either exports lint-clean or names the move that cannot run") {
+  for (const char* format : kFormats) {
+    CAPTURE(format);
+    const fs::path out = scratch(std::string("cs2-") + format);
+    const Run r = run(cell("case_study_2.yaml") + " --format " + format + " -o " + out.string());
+    if (r.code == 0) {
+      std::vector<ukms::ExportedFile> files;
+      for (const auto& f : fs::directory_iterator(out)) files.push_back({f.path().filename().string(), *ukms::read_file(f.path())});
+      const ukms::lint::LintResult lint = ukms::lint::lint_files(format, files);
+      CHECK_MESSAGE(lint.ok(), lint.report());
+    } else {
+      CHECK(r.code == 3);
+      CHECK(r.output.find("move ") != std::string::npos);
+      CHECK_FALSE(fs::exists(out));  // nothing written
+    }
+  }
+}
+
+TEST_CASE("ukms export: an unknown format lists the formats; bad input exits non-zero") {
+  const Run list = run(cell("case_study_1.yaml") + " --format nope -o " + scratch("nope").string());
+  CHECK(list.code == 1);
+  for (const char* format : kFormats) CHECK(list.output.find(std::string("  ") + format) != std::string::npos);
+  const Run missing = run("/nonexistent/cell.yaml --format fanuc-ls -o " + scratch("missing").string());
+  CHECK(missing.code == 2);
+  const Run bad_path = run(cell("case_study_1.yaml") + " --format fanuc-ls --path nope -o " + scratch("bad").string());
+  CHECK(bad_path.code == 2);
+  CHECK(bad_path.output.find("no path 'nope'") != std::string::npos);
+  const Run bad_setting = run(cell("case_study_1.yaml") + " --format fanuc-ls --set fanuc.turn_joints=9 -o " + scratch("set").string());
+  CHECK(bad_setting.code == 2);
+  CHECK(bad_setting.output.find("fanuc.turn_joints") != std::string::npos);
+}
