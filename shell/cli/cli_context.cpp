@@ -46,7 +46,9 @@ Expected<Args> parse_args(const std::vector<std::string>& argv, const std::vecto
   };
   for (std::size_t i = 0; i < argv.size(); ++i) {
     const std::string& a = argv[i];
-    if (a.rfind("--", 0) != 0 || a == "--" || (a.size() > 2 && looks_like_number(a))) {
+    // A short option ("-o") is an option only where the command declares it.
+    const bool declared_short = a.size() == 2 && a[0] == '-' && find_spec(a) != nullptr;
+    if (!declared_short && (a.rfind("--", 0) != 0 || a == "--" || (a.size() > 2 && looks_like_number(a)))) {
       args.positional.push_back(a);
       continue;
     }

@@ -17,6 +17,13 @@ std::span<const Command> commands() {
         {"--seed", -1, false}, {"--nearest", 0, false}, {"--sort", 0, false}, {"--within-limits", 0, false},
         {"--all-turns", 0, false}, {"--world", 0, false}, {"--controller", 0, false}},
        &run_ik},
+      {"render", "headless picture of a work cell (OSMesa): standard views, joints, size",
+       "ukms render CELL -o FILE.png [--view iso|front|side|top] [--size WxH] [--joints J1..Jn]\n"
+       "       [--robot NAME] [--projection perspective|orthographic] [--link-frames] [--no-grid]",
+       {{"-o", 1, false}, {"--view", 1, false}, {"--size", 1, false}, {"--joints", -1, false},
+        {"--robot", 1, false}, {"--projection", 1, false}, {"--link-frames", 0, false},
+        {"--no-grid", 0, false}},
+       &run_render},
       {"export", "write a path as a robot program (FANUC .LS, ABB RAPID, KUKA KRL, URScript)",
        "ukms export CELL --format ID [--path NAME] -o DIR [--cartesian] [--set KEY=VALUE]... [--timestamp T]",
        {{"--format", 1, false}, {"--path", 1, false}, {"-o", 1, false}, {"--cartesian", 0, false},

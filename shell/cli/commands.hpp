@@ -21,6 +21,7 @@ std::span<const Command> commands();
 int run_plugins(Context&);
 int run_fk(Context&);
 int run_ik(Context&);
+int run_render(Context&);
 int run_export(Context&);
 
 }  // namespace ukms::cli

@@ -22,3 +22,9 @@ set_target_properties(ukms-render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(ukms-render-osmesa STATIC osmesa_context.cpp offscreen_render.cpp)
 target_link_libraries(ukms-render-osmesa PUBLIC ukms-render PkgConfig::UKMS_OSMESA)
 set_target_properties(ukms-render-osmesa PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# `ukms render` (shell/cli/cmd_render.cpp): the CLI's only GL provider is OSMesa.
+if(TARGET ukms)
+  target_link_libraries(ukms PRIVATE ukms-render-osmesa)
+  target_compile_definitions(ukms PRIVATE UKMS_HAVE_RENDER=1)
+endif()

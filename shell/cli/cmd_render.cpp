@@ -1,0 +1,136 @@
+// ukms render CELL -o FILE.png [--view iso|front|side|top] [--size WxH] [--joints J1..Jn]
+// [--robot NAME] [--projection perspective|orthographic] [--link-frames] [--no-grid]:
+// a headless picture of the cell (OSMesa, no display needed). Joints in deg (mm for
+// prismatic joints) move the robot before the picture is taken; the file is not changed.
+#include <charconv>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "ukms/io/cell_file.hpp"
+#include "ukms/scene/robot.hpp"
+
+#ifdef UKMS_HAVE_RENDER
+#include "render/offscreen_render.hpp"
+#endif
+
+namespace ukms::cli {
+namespace {
+
+Expected<std::pair<int, int>> parse_size(const std::string& text) {
+  const auto x = text.find('x');
+  int w = 0, h = 0;
+  if (x != std::string::npos) {
+    auto [p1, e1] = std::from_chars(text.data(), text.data() + x, w);
+    auto [p2, e2] = std::from_chars(text.data() + x + 1, text.data() + text.size(), h);
+    if (e1 == std::errc{} && e2 == std::errc{} && p1 == text.data() + x && p2 == text.data() + text.size() &&
+        w >= 16 && h >= 16 && w <= 8192 && h <= 8192)
+      return std::pair{w, h};
+  }
+  return Error{"--size: '" + text + "' is not WxH with 16 to 8192 pixels each way (e.g. 1280x720)"};
+}
+
+}  // namespace
+
+int run_render(Context& ctx) {
+  if (ctx.args.positional.size() != 1) {
+    *ctx.err << ctx.program << ": expected one CELL file\n";
+    return kExitUsage;
+  }
+  const auto output = ctx.args.value("-o");
+  if (!output) {
+    *ctx.err << ctx.program << ": missing -o FILE.png\n";
+    return kExitUsage;
+  }
+#ifndef UKMS_HAVE_RENDER
+  *ctx.err << ctx.program << ": this ukms was built without the renderer (UKMS_BUILD_SHELL=OFF)\n";
+  return kExitUsage;
+#else
+  render::PictureRequest request;
+  if (auto v = ctx.args.value("--view")) {
+    auto view = render::parse_standard_view(*v);
+    if (!view) {
+      *ctx.err << ctx.program << ": --view: '" << *v << "' is not one of iso, front, side, top\n";
+      return kExitUsage;
+    }
+    request.view = *view;
+  }
+  if (auto s = ctx.args.value("--size")) {
+    auto size = parse_size(*s);
+    if (!size) {
+      *ctx.err << ctx.program << ": " << size.error().message << "\n";
+      return kExitUsage;
+    }
+    std::tie(request.width, request.height) = *size;
+  }
+  if (auto p = ctx.args.value("--projection")) {
+    if (*p != "perspective" && *p != "orthographic") {
+      *ctx.err << ctx.program << ": --projection: '" << *p << "' is not perspective or orthographic\n";
+      return kExitUsage;
+    }
+    request.perspective = *p == "perspective";
+  }
+  request.grid = !ctx.args.flag("--no-grid");
+  request.link_frames = ctx.args.flag("--link-frames");
+
+  if (int rc = ctx.load_plugins(); rc != kExitOk) return rc;
+  std::vector<std::string> warnings;
+  auto cell = load_work_cell(ctx.args.positional[0], *ctx.registry, &warnings);
+  for (const auto& w : warnings) *ctx.err << ctx.program << ": warning: " << w << "\n";
+  if (!cell) {
+    *ctx.err << ctx.program << ": " << cell.error().message << "\n";
+    return kExitInput;
+  }
+
+  if (const auto* joint_text = ctx.args.values("--joints")) {
+    auto robot_node = cell->robot_node(ctx.args.value("--robot").value_or(""));
+    if (!robot_node) {
+      *ctx.err << ctx.program << ": --robot: " << robot_node.error().message << "\n";
+      return kExitInput;
+    }
+    Robot* robot = as_robot(cell->scene.object(*robot_node));
+    auto values = parse_numbers("--joints", *joint_text);
+    if (!values) {
+      *ctx.err << ctx.program << ": " << values.error().message << "\n";
+      return kExitUsage;
+    }
+    if (static_cast<int>(values->size()) != robot->dof()) {
+      *ctx.err << ctx.program << ": --joints: robot '" << cell->scene.name(*robot_node) << "' has "
+               << robot->dof() << " joints, " << values->size() << " values given\n";
+      return kExitUsage;
+    }
+    JointVector q(robot->dof());
+    for (int i = 0; i < robot->dof(); ++i) {
+      const double v = (*values)[static_cast<std::size_t>(i)];
+      q[i] = robot->chain().row(i).type == JointType::revolute ? deg_to_rad(v) : v;
+    }
+    if (Status s = robot->set_joints(q); !s) {
+      *ctx.err << ctx.program << ": --joints: " << s.message() << "\n";
+      return kExitUsage;
+    }
+  }
+
+  auto image = render::render_picture(*cell, request);
+  if (!image) {
+    *ctx.err << ctx.program << ": cannot render: " << image.error().message << "\n";
+    return kExitInput;
+  }
+  if (Status s = render::write_png(*image, *output); !s) {
+    *ctx.err << ctx.program << ": " << s.message() << "\n";
+    return kExitInput;
+  }
+  if (ctx.json)
+    *ctx.out << nlohmann::json{{"file", *output},
+                               {"width", request.width},
+                               {"height", request.height},
+                               {"view", std::string(render::to_string(request.view))}}
+                    .dump(2)
+             << "\n";
+  else
+    *ctx.out << "wrote " << *output << " (" << request.width << "x" << request.height << ", "
+             << render::to_string(request.view) << " view)\n";
+  return kExitOk;
+#endif
+}
+
+}  // namespace ukms::cli

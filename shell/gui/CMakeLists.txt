@@ -1,0 +1,41 @@
+# ukms-gui: the editor (document, undo, every panel) and the ImGui OpenGL 3 backend,
+# linking no GL library; ukms-gui-headless adds OSMesa and synthetic input (tests);
+# ukms-shell is the GLFW desktop editor (GLVND's libOpenGL is its GL provider).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(UKMS_IMGUI REQUIRED IMPORTED_TARGET imgui)
+find_package(glfw3 3.3 REQUIRED)
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+
+# Debian ships the 1.86 backend sources as documentation (libimgui-dev).
+set(UKMS_IMGUI_OPENGL3_SOURCE /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_opengl3.cpp
+    CACHE FILEPATH "Dear ImGui's imgui_impl_opengl3.cpp, compiled without its GL loader")
+if(NOT EXISTS ${UKMS_IMGUI_OPENGL3_SOURCE})
+  message(FATAL_ERROR "ukms-shell needs ${UKMS_IMGUI_OPENGL3_SOURCE} (apt-get install libimgui-dev), "
+                      "or -DUKMS_BUILD_SHELL=OFF")
+endif()
+
+add_library(ukms-gui STATIC
+  document.cpp
+  editor.cpp
+  editor_geometry.cpp
+  editor_menus.cpp
+  editor_path.cpp
+  editor_robot.cpp
+  editor_view.cpp
+  icons.cpp
+  ui_context.cpp
+  imgui_opengl3_direct.cpp)
+set_source_files_properties(imgui_opengl3_direct.cpp PROPERTIES
+  COMPILE_DEFINITIONS "IMGUI_OPENGL3_BACKEND_SOURCE=\"${UKMS_IMGUI_OPENGL3_SOURCE}\""
+  COMPILE_OPTIONS "-w")  # third-party code: its warnings are not ours to fix
+target_include_directories(ukms-gui PUBLIC ${UKMS_IMGUI_INCLUDEDIR}/backends)
+target_link_libraries(ukms-gui PUBLIC ukms-render PkgConfig::UKMS_IMGUI ${CMAKE_DL_LIBS})
+
+add_library(ukms-gui-headless STATIC headless_shell.cpp)
+target_link_libraries(ukms-gui-headless PUBLIC ukms-gui ukms-render-osmesa)
+
+add_executable(ukms-shell main.cpp)
+target_link_libraries(ukms-shell PRIVATE ukms-gui glfw OpenGL::OpenGL)
+add_dependencies(ukms-shell ukms-plugins)
+install(TARGETS ukms-shell RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

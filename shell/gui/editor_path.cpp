@@ -1,0 +1,249 @@
+// The path panel (thesis 4.2.6, 5.3.4): the targets of a path, reordered, renamed,
+// deleted, with move type and speed; the simulation with play, pause, step, speed
+// and progress; the path module's findings, listed here and marked in the view.
+#include <algorithm>
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "gui/editor.hpp"
+#include "ukms/motion/cell_path.hpp"
+#include "ukms/scene/robot.hpp"
+
+namespace ukms::gui {
+
+void Editor::solve_current_path() {
+  simulation_.solution.reset();
+  simulation_.error.clear();
+  const Path* path = document_.cell().find_path(current_path_);
+  if (!path && !document_.cell().paths.empty()) {
+    current_path_ = document_.cell().paths.front().name;
+    path = &document_.cell().paths.front();
+  }
+  if (!path) {
+    simulation_.error = "no path: teach targets with the pendant's Learn TP";
+    return;
+  }
+  auto solved = solve_path(document_.cell(), *path, registry_);
+  if (!solved) {
+    simulation_.error = solved.error().message;
+    set_status(simulation_.error);
+    return;
+  }
+  simulation_.solution = std::move(*solved);
+  simulation_.time_s = 0.0;
+}
+
+void Editor::stop_simulation() {
+  if (simulation_.joints_before) {
+    if (auto node = document_.cell().scene.find(simulation_.solution ? simulation_.solution->robot_name : ""))
+      if (Robot* robot = as_robot(document_.cell().scene.object(*node)))
+        (void)robot->set_joints(*simulation_.joints_before);
+  }
+  simulation_.joints_before.reset();
+  simulation_.playing = false;
+  simulation_.time_s = 0.0;
+}
+
+void Editor::advance_simulation(double dt) {
+  if (!simulation_.solution) {
+    simulation_.playing = false;
+    return;
+  }
+  const PathSolution& sol = *simulation_.solution;
+  auto node = document_.cell().scene.find(sol.robot_name);
+  Robot* robot = node ? as_robot(document_.cell().scene.object(*node)) : nullptr;
+  if (!robot) return;
+  if (simulation_.playing) {
+    if (!simulation_.joints_before) simulation_.joints_before = robot->joints();
+    simulation_.time_s += dt * simulation_.speed;
+    if (simulation_.time_s >= sol.cycle_time_s) {
+      simulation_.time_s = sol.cycle_time_s;
+      simulation_.playing = false;
+    }
+  }
+  if (simulation_.joints_before) {
+    // Playback moves the robot without touching the undo history: Stop restores it.
+    const JointVector q = joints_at(sol, simulation_.time_s);
+    if (q.size() == robot->dof()) (void)robot->set_joints(q);
+    if (pendant_.robot == sol.robot_name) sync_pendant_from_robot(true);
+  }
+}
+
+void Editor::path_window() {
+  ImGui::SetNextWindowPos(ImVec2(330, 90), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(560, 470), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Path and simulation", &show_paths_)) {
+    ImGui::End();
+    return;
+  }
+  WorkCell& cell = document_.cell();
+  if (cell.paths.empty()) {
+    ImGui::TextDisabled("No path yet: use the pendant's Learn TP.");
+    ImGui::End();
+    return;
+  }
+  if (!cell.find_path(current_path_)) current_path_ = cell.paths.front().name;
+  ImGui::SetNextItemWidth(200);
+  if (ImGui::BeginCombo("Path", current_path_.c_str())) {
+    for (const Path& p : cell.paths)
+      if (ImGui::Selectable(p.name.c_str(), p.name == current_path_)) {
+        stop_simulation();
+        current_path_ = p.name;
+        simulation_.solution.reset();
+      }
+    ImGui::EndCombo();
+  }
+  Path* path = cell.find_path(current_path_);
+  ImGui::SameLine();
+  ImGui::Text("robot %s, %zu targets", path->robot.c_str(), path->moves.size());
+
+  std::optional<std::size_t> move_up, move_down, remove;
+  bool edited = false;
+  if (ImGui::BeginTable("##moves", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY,
+                        ImVec2(0, 190))) {
+    ImGui::TableSetupScrollFreeze(0, 1);
+    ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, 22);
+    ImGui::TableSetupColumn("target");
+    ImGui::TableSetupColumn("move", ImGuiTableColumnFlags_WidthFixed, 90);
+    ImGui::TableSetupColumn("speed", ImGuiTableColumnFlags_WidthFixed, 90);
+    ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthFixed, 86);
+    ImGui::TableHeadersRow();
+    for (std::size_t i = 0; i < path->moves.size(); ++i) {
+      PathMove& m = path->moves[i];
+      ImGui::PushID(int(i));
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      ImGui::Text("%zu", i + 1);
+      ImGui::TableSetColumnIndex(1);
+      std::string name = m.target;
+      ImGui::SetNextItemWidth(-1);
+      if (ImGui::InputText("##name", &name, ImGuiInputTextFlags_EnterReturnsTrue) && name != m.target && !name.empty()) {
+        // Renaming a target renames its node; every move that uses it follows.
+        if (auto node = cell.scene.find(m.target)) {
+          document_.checkpoint("Rename " + m.target);
+          const std::string old = m.target;
+          if (Status s = cell.scene.rename(*node, name); !s) {
+            set_status(s.message());
+          } else {
+            for (Path& p : cell.paths)
+              for (PathMove& other : p.moves) {
+                if (other.target == old) other.target = name;
+                if (other.via == old) other.via = name;
+              }
+            if (selected_ == old) selected_ = name;
+          }
+        }
+      }
+      if (!cell.scene.find(m.target)) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "missing target");
+      ImGui::TableSetColumnIndex(2);
+      ImGui::SetNextItemWidth(-1);
+      if (ImGui::BeginCombo("##type", std::string(to_string(m.type)).c_str())) {
+        for (MoveType t : {MoveType::joint, MoveType::linear, MoveType::circular})
+          if (ImGui::Selectable(std::string(to_string(t)).c_str(), t == m.type) && t != m.type) {
+            document_.checkpoint("Move type of " + m.target);
+            m.type = t;
+            edited = true;
+          }
+        ImGui::EndCombo();
+      }
+      ImGui::TableSetColumnIndex(3);
+      ImGui::SetNextItemWidth(-1);
+      double speed = m.speed;
+      if (ImGui::InputDouble(m.type == MoveType::joint ? "##pct" : "##mms", &speed, 0, 0,
+                             m.type == MoveType::joint ? "%.0f %%" : "%.0f mm/s") &&
+          speed > 0) {
+        begin_edit("Speed of " + m.target);
+        m.speed = speed;
+        edited = true;
+      }
+      ImGui::TableSetColumnIndex(4);
+      if (ImGui::ArrowButton("##up", ImGuiDir_Up)) move_up = i;
+      ImGui::SameLine();
+      if (ImGui::ArrowButton("##down", ImGuiDir_Down)) move_down = i;
+      ImGui::SameLine();
+      if (ImGui::SmallButton("x")) remove = i;
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("Remove from the path (the target point stays)");
+      ImGui::PopID();
+    }
+    ImGui::EndTable();
+  }
+  if (move_up && *move_up > 0) {
+    document_.checkpoint("Reorder " + current_path_);
+    std::swap(path->moves[*move_up], path->moves[*move_up - 1]);
+    edited = true;
+  }
+  if (move_down && *move_down + 1 < path->moves.size()) {
+    document_.checkpoint("Reorder " + current_path_);
+    std::swap(path->moves[*move_down], path->moves[*move_down + 1]);
+    edited = true;
+  }
+  if (remove) {
+    document_.checkpoint("Remove " + path->moves[*remove].target + " from " + current_path_);
+    path->moves.erase(path->moves.begin() + std::ptrdiff_t(*remove));
+    edited = true;
+  }
+  if (edited) {
+    stop_simulation();
+    simulation_.solution.reset();
+  }
+
+  ImGui::Spacing();
+  ImGui::TextDisabled("Simulation");
+  ImGui::Separator();
+  if (ImGui::Button(simulation_.playing ? "Pause" : "Play", ImVec2(70, 0))) {
+    if (!simulation_.solution) solve_current_path();
+    if (simulation_.solution && simulation_.time_s >= simulation_.solution->cycle_time_s) simulation_.time_s = 0;
+    simulation_.playing = simulation_.solution && !simulation_.playing;
+  }
+  probe_.record("sim.play");
+  ImGui::SameLine();
+  if (ImGui::Button("Step", ImVec2(60, 0))) {
+    // To the next target's arrival time.
+    if (!simulation_.solution) solve_current_path();
+    if (simulation_.solution) {
+      simulation_.playing = false;
+      if (!simulation_.joints_before)
+        if (auto n = cell.scene.find(simulation_.solution->robot_name))
+          if (Robot* r = as_robot(cell.scene.object(*n))) simulation_.joints_before = r->joints();
+      for (const TargetSolution& t : simulation_.solution->targets)
+        if (t.end_time_s > simulation_.time_s + 1e-9) {
+          simulation_.time_s = t.end_time_s;
+          break;
+        }
+    }
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Stop", ImVec2(60, 0))) stop_simulation();
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(120);
+  float speed = float(simulation_.speed);
+  if (ImGui::SliderFloat("speed", &speed, 0.1f, 4.0f, "%.1fx")) simulation_.speed = speed;
+  if (simulation_.solution) {
+    const PathSolution& s = *simulation_.solution;
+    const float progress = s.cycle_time_s > 0 ? float(simulation_.time_s / s.cycle_time_s) : 0.0f;
+    char text[64];
+    std::snprintf(text, sizeof text, "%.2f / %.2f s", simulation_.time_s, s.cycle_time_s);
+    ImGui::ProgressBar(progress, ImVec2(-1, 0), text);
+    ImGui::Text("solver %s; %s; %d errors, %d warnings", s.solver_id.c_str(),
+                s.complete() ? "runs as programmed" : "cannot run as programmed", s.count(Severity::error),
+                s.count(Severity::warning));
+    ImGui::BeginChild("##findings", ImVec2(0, 0), true);
+    for (const Finding& f : s.findings) {
+      const ImVec4 colour = f.severity == Severity::error     ? ImVec4(1, 0.35f, 0.3f, 1)
+                            : f.severity == Severity::warning ? ImVec4(1, 0.8f, 0.3f, 1)
+                                                              : ImVec4(0.7f, 0.8f, 1, 1);
+      const std::string where = f.segment < int(s.targets.size()) ? s.targets[std::size_t(f.segment)].target : "?";
+      ImGui::TextColored(colour, "[%s] %s, move %d (%s) at %.0f%%: %s", std::string(to_string(f.severity)).c_str(),
+                         std::string(to_string(f.kind)).c_str(), f.segment + 1, where.c_str(), f.fraction * 100,
+                         f.message.c_str());
+    }
+    if (s.findings.empty()) ImGui::TextDisabled("No findings.");
+    ImGui::EndChild();
+  } else if (!simulation_.error.empty()) {
+    ImGui::TextWrapped("%s", simulation_.error.c_str());
+  }
+  ImGui::End();
+}
+
+}  // namespace ukms::gui
