@@ -29,6 +29,9 @@ std::span<const Command> commands() {
        {{"--format", 1, false}, {"--path", 1, false}, {"-o", 1, false}, {"--cartesian", 0, false},
         {"--set", 1, true}, {"--timestamp", 1, false}},
        &run_export},
+      {"path", "solve and simulate a path: chosen solution per target, findings, cycle time",
+       "ukms path CELL [--path NAME] [--json] [--trajectory DT]", {{"--path", 1, false}, {"--trajectory", 1, false}},
+       &run_path},
   };
   return kCommands;
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "ukms/kinematics/forward.hpp"
+
 namespace ukms {
 namespace {
 
@@ -22,6 +24,50 @@ std::string joint_names(const std::vector<int>& joints) {
   std::string s;
   for (int j : joints) s += (s.empty() ? "joint " : ", ") + std::to_string(j + 1);
   return s;
+}
+
+
+// At a wrist singularity (joint-4 and joint-6 axes aligned) only theta4 + k theta6 is
+// fixed (k = +-1 by the axes' directions), so the solver's split is arbitrary. Re-split
+// to the one nearest `reference` whose W indicator is `wrist` (0: any), so a target
+// taught at the singularity keeps the configuration of its neighbours. Checked by
+// forward kinematics: a chain whose wrist does not work that way is left alone.
+void settle_wrist_split(const Chain& chain, IkSolution& s, const JointVector& reference, int wrist,
+                        const std::vector<double>& weights) {
+  if (!(s.flags & kWristSingular) || !has_arm_elbow_wrist(chain)) return;
+  std::vector<Pose> frames;
+  link_frames(chain, s.joints, frames);
+  const double k = frames[3].linear().col(2).dot(frames[5].linear().col(2)) > 0 ? 1.0 : -1.0;
+  const Pose target = frames.back();
+  auto split = [&](double delta) {
+    JointVector q = s.joints;
+    q[3] += delta;
+    q[5] -= k * delta;
+    q[3] = wrap_angle(q[3]);
+    q[5] = wrap_angle(q[5]);
+    return q;
+  };
+  // Unconstrained optimum of w4 (d4 + delta)^2 + w6 (d6 - k delta)^2.
+  const double w4 = weights.size() > 3 ? weights[3] : 1.0, w6 = weights.size() > 5 ? weights[5] : 1.0;
+  const double d4 = wrap_angle(s.joints[3] - reference[3]), d6 = wrap_angle(s.joints[5] - reference[5]);
+  const double best = (w6 * k * d6 - w4 * d4) / (w4 + w6);
+  for (int step = 0; step <= 360; ++step) {
+    // 0, +0.5, -0.5, +1, ... deg around the optimum, until the indicator fits.
+    const double offset = deg_to_rad(0.5) * ((step + 1) / 2) * (step % 2 ? 1.0 : -1.0);
+    const JointVector q = split(best + offset);
+    if (chain.first_joint_outside_limits(q) >= 0) continue;
+    const Configuration c = configuration(chain, q);
+    if (wrist != 0 && c.wrist != wrist) continue;
+    if (pose_distance(forward_kinematics(chain, q), target).position_mm > 1e-6 ||
+        pose_distance(forward_kinematics(chain, q), target).orientation_rad > 1e-9)
+      return;
+    s.joints = q;
+    s.flags &= ~kOutsideLimits;
+    s.joints_outside_limits.clear();
+    s.configuration.wrist = c.wrist;
+    s.configuration.turns = c.turns;
+    return;
+  }
 }
 
 }  // namespace
@@ -54,9 +100,12 @@ SolutionChoice choose_solution(const IkSolver& solver, const Chain& chain, const
 
   SolutionChoice choice;
   choice.solutions = static_cast<int>(result.solutions.size());
+  std::vector<IkSolution> solutions = result.solutions;
+  const int wanted_wrist = pin && pin->wrist != 0 ? pin->wrist : configuration(chain, reference).wrist;
+  for (IkSolution& s : solutions) settle_wrist_split(chain, s, reference, wanted_wrist, joint_weights);
   std::vector<const IkSolution*> within;
   std::vector<int> outside_joints;
-  for (const IkSolution& s : result.solutions) {
+  for (const IkSolution& s : solutions) {
     if (s.flags & kOutsideLimits) {
       for (int j : s.joints_outside_limits)
         if (std::find(outside_joints.begin(), outside_joints.end(), j) == outside_joints.end())
@@ -112,22 +161,30 @@ SolutionChoice choose_solution(const IkSolver& solver, const Chain& chain, const
     return choice;
   }
 
-  std::vector<const IkSolution*> regular;
-  for (const IkSolution* s : within)
-    if ((s->flags & kSingularFlags) == 0) regular.push_back(s);
-  const bool all_singular = regular.empty();
-  const IkSolution* best = nearest(all_singular ? within : regular);
+  // Nearest within limits; a singular one gives way to the nearest regular solution
+  // of the same arm and elbow branch. Where the whole branch is singular (a target
+  // taught at a wrist singularity) the singular solution stays: leaving the branch
+  // would swing the arm round for a pose the robot can take where it is.
+  const IkSolution* best = nearest(within);
+  std::string note;
+  if (best->flags & kSingularFlags) {
+    std::vector<const IkSolution*> regular;
+    for (const IkSolution* s : within)
+      if ((s->flags & kSingularFlags) == 0 && s->configuration.arm == best->configuration.arm &&
+          s->configuration.elbow == best->configuration.elbow)
+        regular.push_back(s);
+    std::string names;
+    for (const std::string& n : flag_names(best->flags & kSingularFlags)) names += (names.empty() ? "" : ", ") + n;
+    if (!regular.empty()) {
+      best = nearest(regular);
+      note = "; the nearer singular solution (" + names + ") left out";
+    } else {
+      note = "; singular (" + names + "), as is every solution of its arm and elbow branch";
+    }
+  }
   choice.found = true;
   choice.solution = *best;
   choice.rule = first_target ? ChoiceRule::nearest_current : ChoiceRule::nearest_previous;
-  std::string note;
-  if (all_singular) {
-    std::string names;
-    for (const std::string& n : flag_names(best->flags & kSingularFlags)) names += (names.empty() ? "" : ", ") + n;
-    note = "; every one is singular (" + names + ")";
-  } else if (regular.size() < within.size()) {
-    note = ", " + std::to_string(within.size() - regular.size()) + " singular left out";
-  }
   choice.explanation = "nearest to " + from + " (distance " + describe_distance(chain, distance(best)) +
                        ") among " + counts + note;
   return choice;

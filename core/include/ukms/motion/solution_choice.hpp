@@ -27,8 +27,10 @@ bool matches_pin(const Configuration& configuration, const Configuration& pin);
 /// Chooses among every solution of `base_T_target`:
 /// - with a pin: the nearest (to `reference`) solution within limits whose A/E/W match
 ///   the pin's non-zero fields; none: not found, failure pinned_configuration;
-/// - else the nearest solution within limits and not singular (IkFlag bits), then the
-///   nearest within limits if all are singular; none within limits: unreachable.
+/// - else the nearest solution within limits; when it is singular (IkFlag bits), the
+///   nearest regular solution of the same arm and elbow branch instead, if there is
+///   one (a target taught at a wrist singularity keeps its branch rather than sending
+///   the arm round to another); none within limits: unreachable.
 /// `reference` is the previous target's joints, or the robot's current joints for the
 /// first target (`first_target`), which only changes the rule's name.
 SolutionChoice choose_solution(const IkSolver& solver, const Chain& chain, const Pose& base_T_target,
