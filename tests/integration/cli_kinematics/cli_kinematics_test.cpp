@@ -1,0 +1,210 @@
+// `ukms fk` and `ukms ik` (DESIGN.md section 5) on the case-study work cell and on a
+// robot-only YAML: the JSON contract, the thesis' numbers, the exit codes (0 ok,
+// 1 usage, 2 input, 3 no solution) and messages that name the argument.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct Run {
+  int code = -1;
+  std::string out, err;
+  json parsed() const { return json::parse(out); }
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// Runs `ukms <args>` with only the build tree's plugins; stdout and stderr apart.
+Run ukms(const std::string& args) {
+  const fs::path dir = fs::path(UKMS_BINARY_DIR) / "test-output" / "cli_kinematics";
+  fs::create_directories(dir);
+  const std::string cmd = std::string(UKMS_CLI) + " " + args + " --no-default-plugins --plugin-path " +
+                          UKMS_PLUGIN_DIR + " > " + (dir / "out.txt").string() + " 2> " + (dir / "err.txt").string();
+  const int status = std::system(cmd.c_str());
+  Run r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(dir / "out.txt");
+  r.err = slurp(dir / "err.txt");
+  return r;
+}
+
+const std::string kCaseOne = std::string(UKMS_SOURCE_DIR) + "/examples/case_study_1.yaml";
+const std::string kArcMate = std::string(UKMS_SOURCE_DIR) + "/tests/data/cli_kinematics/arcmate120il.yaml";
+const std::string kTwoRobots = std::string(UKMS_SOURCE_DIR) + "/tests/data/cli_kinematics/two_robots.yaml";
+
+double angle_diff_deg(double a, double b) { return std::abs(std::remainder(a - b, 360.0)); }
+
+}  // namespace
+
+TEST_CASE("ik --json: Table 5.3 in the thesis' order with labels, as DESIGN.md section 5 shapes it") {
+  const Run r = ukms("ik " + kCaseOne + " --pose 1399.5 -650.25 875.5 -135 0 90 --json");
+  CAPTURE(r.err);
+  REQUIRE(r.code == 0);
+  const json j = r.parsed();
+  CHECK(j["solver"] == "gpf");
+  CHECK(j["status"] == "ok");
+  CHECK(j["message"] == "");
+  REQUIRE(j["solutions"].size() == 8);
+  const double joint1[8] = {150.504, 150.504, -29.496, -29.496, 150.504, 150.504, -29.496, -29.496};
+  const double joint4[8] = {-113.039, 38.323, 58.477, -140.417, 66.961, -141.677, -121.523, 39.583};
+  const int labels[8][3] = {{1, 1, 1},  {1, -1, 1},  {-1, 1, 1},  {-1, -1, 1},
+                            {1, 1, -1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, -1}};
+  for (int i = 0; i < 8; ++i) {
+    CAPTURE(i + 1);
+    const json& s = j["solutions"][static_cast<std::size_t>(i)];
+    REQUIRE(s["joints"].size() == 6);
+    CHECK(angle_diff_deg(s["joints"][0].get<double>(), joint1[i]) <= 0.01);
+    CHECK(angle_diff_deg(s["joints"][3].get<double>(), joint4[i]) <= 0.01);
+    CHECK(s["config"]["arm"] == labels[i][0]);
+    CHECK(s["config"]["elbow"] == labels[i][1]);
+    CHECK(s["config"]["wrist"] == labels[i][2]);
+    CHECK(s["flags"].is_array());
+  }
+}
+
+TEST_CASE("ik at home: the wrist-singular pair is flagged and sol. 8 is the flipped twin (Table 5.9, errata)") {
+  const Run r = ukms("ik " + kCaseOne + " --pose 1688 0 2075 0 90 0 --json");
+  REQUIRE(r.code == 0);
+  const json j = r.parsed();
+  REQUIRE(j["solutions"].size() == 8);
+  const double twin[6] = {0, 90, 0, 180, 0, 180};
+  for (int k = 0; k < 6; ++k) CHECK(angle_diff_deg(j["solutions"][7]["joints"][k].get<double>(), twin[k]) < 1e-6);
+  CHECK(j["solutions"][3]["flags"] == json::array({"wrist_singular"}));
+  CHECK(j["solutions"][7]["flags"] == json::array({"wrist_singular"}));
+  CHECK(j["solutions"][0]["flags"] == json::array());
+}
+
+TEST_CASE("fk --json: eq. 5.1 in the base frame, the 90 deg base rotation in the world") {
+  const Run r = ukms("fk " + kCaseOne + " --joints 0 90 0 0 0 0 --json");
+  CAPTURE(r.err);
+  REQUIRE(r.code == 0);
+  const json j = r.parsed();
+  CHECK(j["convention"] == "thesis");
+  const double eq51[4][4] = {{0, 0, 1, 1688}, {0, 1, 0, 0}, {-1, 0, 0, 2075}, {0, 0, 0, 1}};
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 4; ++b) CHECK(std::abs(j["base_T_tool"][a][b].get<double>() - eq51[a][b]) < 1e-9);
+  const double pose[6] = {1688, 0, 2075, 0, 90, 0};
+  for (int k = 0; k < 6; ++k) CHECK(std::abs(j["pose"][k].get<double>() - pose[k]) < 1e-9);
+  // Base rotated 90 deg about world z (errata.md convention 5): the tool is at world y = 1688.
+  CHECK(std::abs(j["world_T_tool"][0][3].get<double>() - 0.0) < 1e-9);
+  CHECK(std::abs(j["world_T_tool"][1][3].get<double>() - 1688.0) < 1e-9);
+  CHECK(std::abs(j["world_T_tool"][2][3].get<double>() - 2075.0) < 1e-9);
+}
+
+TEST_CASE("fk then ik on a robot-only YAML, in another convention and in controller values") {
+  // Controller zero is the thesis' home of case study two (joint map J2 = q2 + 90, J3 = q3 - 180).
+  const Run fk = ukms("fk " + kArcMate + " --joints 10 20 -30 40 50 60 --controller --convention kuka-abc --json");
+  CAPTURE(fk.err);
+  REQUIRE(fk.code == 0);
+  const json f = fk.parsed();
+  CHECK(f["convention"] == "kuka-abc");
+  std::string pose;
+  for (const json& v : f["pose"]) pose += " " + std::to_string(v.get<double>());
+  const Run ik = ukms("ik " + kArcMate + " --pose" + pose + " --convention kuka-abc --controller --json");
+  CAPTURE(ik.err);
+  REQUIRE(ik.code == 0);
+  const double expected[6] = {10, 20, -30, 40, 50, 60};
+  bool found = false;
+  const json solved = ik.parsed();
+  for (const json& s : solved["solutions"]) {
+    double worst = 0;
+    for (int k = 0; k < 6; ++k) worst = std::max(worst, angle_diff_deg(s["joints"][k].get<double>(), expected[k]));
+    found |= worst < 1e-4;  // the pose went through text with 6 decimals
+  }
+  CHECK(found);
+  // The home in controller values is all zeros.
+  const Run home = ukms("fk " + kArcMate + " --joints 0 -90 180 0 0 0 --json");
+  const Run home_c = ukms("fk " + kArcMate + " --joints 0 0 0 0 0 0 --controller --json");
+  CHECK(home.parsed()["base_T_tool"] == home_c.parsed()["base_T_tool"]);
+}
+
+TEST_CASE("ik options: --nearest with --seed, --sort, --within-limits, --all-turns") {
+  const std::string pose = " --pose 1399.5 -650.25 875.5 -135 0 90 --json";
+  {
+    const Run r = ukms("ik " + kCaseOne + pose + " --nearest --seed 150 49 -156 38 -97 57");
+    REQUIRE(r.code == 0);
+    const json j = r.parsed();
+    REQUIRE(j["solutions"].size() == 1);
+    CHECK(j["solutions"][0]["config"]["elbow"] == -1);
+    CHECK(angle_diff_deg(j["solutions"][0]["joints"][2].get<double>(), -156.431) <= 0.01);
+  }
+  {
+    const Run r = ukms("ik " + kCaseOne + pose + " --sort --seed -29 111 24 40 75 -140");
+    REQUIRE(r.code == 0);
+    const json j = r.parsed();
+    REQUIRE(j["solutions"].size() == 8);
+    CHECK(j["solutions"][0]["config"]["wrist"] == -1);  // solution 8 first
+    CHECK(angle_diff_deg(j["solutions"][0]["joints"][5].get<double>(), -140.743) <= 0.01);
+  }
+  {
+    const Run r = ukms("ik " + kCaseOne + pose + " --within-limits");
+    REQUIRE(r.code == 0);
+    CHECK(r.parsed()["solutions"].size() == 8);  // all within +-180
+  }
+}
+
+TEST_CASE("exit codes and messages") {
+  struct Case {
+    const char* name;
+    std::string args;
+    int code;
+    const char* message;  // expected in stderr
+  };
+  const Case cases[] = {
+      {"unreachable", "ik " + kCaseOne + " --pose 3000 0 1100 0 0 0", 3, "out of reach"},
+      {"too few pose values", "ik " + kCaseOne + " --pose 1 2 3", 2, "--pose (thesis): a thesis pose has 6 values, got 3"},
+      {"not a number", "ik " + kCaseOne + " --pose 1 2 x 4 5 6", 2, "'x' is not a finite number"},
+      {"unknown convention", "ik " + kCaseOne + " --pose 1 2 3 4 5 6 --convention euler", 2,
+       "--convention: unknown convention 'euler'"},
+      {"wrong joint count", "fk " + kCaseOne + " --joints 0 90 0", 2, "--joints: the robot has 6 joints, got 3 values"},
+      {"seed size", "ik " + kCaseOne + " --pose 1688 0 2075 0 90 0 --seed 1 2", 2, "--seed: the robot has 6 joints"},
+      {"missing joints", "fk " + kCaseOne, 1, "missing --joints"},
+      {"missing cell", "fk --joints 0 0 0 0 0 0", 1, "missing CELL"},
+      {"unknown option", "ik " + kCaseOne + " --pose 1 2 3 4 5 6 --frobnicate", 1, "unknown option '--frobnicate'"},
+      {"no such file", "fk /nonexistent/cell.yaml --joints 0 0 0 0 0 0", 2, "/nonexistent/cell.yaml"},
+      {"no such robot", "fk " + kCaseOne + " --robot R2D2 --joints 0 0 0 0 0 0", 2, "--robot: "},
+      {"ambiguous robot", "fk " + kTwoRobots + " --joints 0 90 0 0 0 0", 2, "choose one with --robot"},
+      {"unknown solver", "ik " + kCaseOne + " --pose 1688 0 2075 0 90 0 --solver magic", 2, "--solver: solver 'magic' is not loaded"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.name);
+    const Run r = ukms(c.args);
+    CAPTURE(r.err);
+    CHECK(r.code == c.code);
+    CHECK(r.err.find(c.message) != std::string::npos);
+  }
+}
+
+TEST_CASE("ik --json on an unreachable target: status, message with the distance, no solutions") {
+  const Run r = ukms("ik " + kCaseOne + " --pose 3000 0 1100 0 0 0 --json");
+  CHECK(r.code == 3);
+  const json j = r.parsed();
+  CHECK(j["status"] == "unreachable");
+  CHECK(j["solutions"].empty());
+  CHECK(j["message"].get<std::string>().find("mm beyond the stretched arm") != std::string::npos);
+}
+
+TEST_CASE("two robots: --robot picks one; world poses differ by the robot's placement") {
+  const Run left = ukms("fk " + kTwoRobots + " --robot left --joints 0 90 0 0 0 0 --json");
+  const Run right = ukms("fk " + kTwoRobots + " --robot right --joints 0 90 0 0 0 0 --json");
+  REQUIRE(left.code == 0);
+  REQUIRE(right.code == 0);
+  CHECK(left.parsed()["pose"] == right.parsed()["pose"]);
+  CHECK(std::abs(right.parsed()["world_T_tool"][0][3].get<double>() - (3000 - 1688)) < 1e-9);
+  // ik --world takes the pose in the world frame.
+  const Run ik = ukms("ik " + kTwoRobots + " --robot right --world --pose 1312 0 2075 180 -90 0 --json");
+  REQUIRE(ik.code == 0);
+  CHECK(ik.parsed()["solutions"].size() == 8);
+}
