@@ -94,6 +94,8 @@ class Tracker {
     first.q = start;
     first.measures = measures_at(problem_.chain, start);
     result_.samples.push_back(first);
+    for (Measure m : kMeasures)
+      if (sign_of(value_of(first.measures, m)) != 0) last_signed_[static_cast<int>(m)] = 0;
     const double steps = std::max(segment_.length_mm() / options_.max_step_mm,
                                   segment_.rotation_rad() / options_.max_step_rad);
     const int n = std::max(1, static_cast<int>(std::ceil(steps - 1e-9)));
@@ -150,10 +152,14 @@ class Tracker {
       return false;
     }
     if (from.measures.defined) {
+      // Against the last sample with a sign: a sample can land on the singularity.
       for (Measure m : kMeasures) {
-        const int a = sign_of(value_of(from.measures, m)), b = sign_of(value_of(to.measures, m));
+        const int b = sign_of(value_of(to.measures, m));
+        const std::size_t last = last_signed_[static_cast<int>(m)];
+        const TrackedSample& before = last == kNone ? from : result_.samples[last];
+        const int a = sign_of(value_of(before.measures, m));
         if (a != 0 && b != 0 && a != b) {
-          report_crossing(from, s, m);
+          report_crossing(before, s, m);
           return false;
         }
       }
@@ -163,6 +169,8 @@ class Tracker {
       return false;
     }
     result_.samples.push_back(to);
+    for (Measure m : kMeasures)
+      if (sign_of(value_of(to.measures, m)) != 0) last_signed_[static_cast<int>(m)] = result_.samples.size() - 1;
     return true;
   }
 
@@ -295,6 +303,8 @@ class Tracker {
   IkOptions ik_;
   std::vector<Pose> frames_;
   TrackResult result_;
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::size_t last_signed_[3] = {kNone, kNone, kNone};  // per measure: index of the last sample with a sign
 };
 
 }  // namespace

@@ -1,0 +1,113 @@
+// ukms path: the command-line contract (DESIGN.md section 5) on the example cells.
+#include <doctest/doctest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct Run {
+  int code = -1;
+  std::string out;
+};
+
+// Runs ukms with the build's plugins only; stdout captured, stderr dropped.
+Run ukms(const std::string& args) {
+  const std::string cmd = std::string(UKMS_CLI) + " path " + args + " --no-default-plugins --plugin-path " +
+                          UKMS_PLUGIN_DIR + " 2>/dev/null";
+  Run r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  REQUIRE(pipe);
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::string kCell = UKMS_SOURCE_DIR "/examples/case_study_1.yaml";
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("ukms path: a table per target, the findings and the cycle time") {
+  const Run r = ukms(kCell);
+  CHECK(r.code == 0);
+  CHECK(r.out.find("path 'cube edge'") != std::string::npos);
+  for (const char* target : {"P1", "P2", "P3", "P4", "P5", "P6", "Home"}) CHECK(r.out.find(target) != std::string::npos);
+  CHECK(r.out.find("nearest_current") != std::string::npos);
+  CHECK(r.out.find("path_continuity") != std::string::npos);
+  CHECK(r.out.find("why: ") != std::string::npos);
+  CHECK(r.out.find("cycle time: ") != std::string::npos);
+}
+
+TEST_CASE("ukms path --json: the same data, and the trajectory when asked") {
+  const Run r = ukms(kCell + " --path 'cube edge' --json --trajectory 0.01");
+  REQUIRE(r.code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["paths"].size() == 1);
+  const auto& p = j["paths"][0];
+  CHECK(p["solver"] == "gpf");
+  CHECK(p["complete"] == true);
+  REQUIRE(p["targets"].size() == 7);
+  const auto& first = p["targets"][0];
+  CHECK(first["target"] == "P1");
+  CHECK(first["joints"].size() == 6);
+  CHECK(first["config"]["arm"].is_number_integer());
+  CHECK(first["rule"] == "nearest_current");
+  const double cycle = p["cycle_time_s"];
+  CHECK(cycle > 0);
+  const auto& samples = p["trajectory"]["samples"];
+  REQUIRE(samples.size() > 100);
+  CHECK(samples[0]["t"] == 0.0);
+  CHECK(double(samples.back()["t"]) == doctest::Approx(cycle));
+  CHECK(double(samples[1]["t"]) == doctest::Approx(0.01));
+  // The trajectory starts at the start joints and ends at the last target's joints.
+  CHECK(samples[0]["joints"] == p["start_joints"]);
+  for (int i = 0; i < 6; ++i)
+    CHECK(double(samples.back()["joints"][i]) == doctest::Approx(double(p["targets"][6]["joints"][i])));
+  // Without --trajectory there is none.
+  const auto k = nlohmann::json::parse(ukms(kCell + " --json").out);
+  CHECK_FALSE(k["paths"][0].contains("trajectory"));
+}
+
+TEST_CASE("ukms path: exit 3 when a target is unreachable, with the finding") {
+  std::string text = read(kCell);
+  const std::string p3 = "xyz: [1399.5, -250.25, 875.5]";
+  REQUIRE(text.find(p3) != std::string::npos);
+  text.replace(text.find(p3), p3.size(), "xyz: [4399.5, -250.25, 875.5]");
+  const auto file = std::filesystem::temp_directory_path() / "ukms_cli_path_unreachable.yaml";
+  std::ofstream(file) << text;
+  const Run r = ukms(file.string() + " --json");
+  CHECK(r.code == 3);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& p = j["paths"][0];
+  CHECK(p["complete"] == false);
+  CHECK(p["targets"][2]["reachable"] == false);
+  bool found = false;
+  for (const auto& f : p["findings"])
+    if (f["kind"] == "unreachable" && f["move"] == 3 && f["severity"] == "error") found = true;
+  CHECK(found);
+  CHECK(ukms(file.string()).out.find("unreachable") != std::string::npos);
+  std::filesystem::remove(file);
+}
+
+TEST_CASE("ukms path: usage and input errors") {
+  CHECK(ukms("").code == 1);
+  CHECK(ukms(kCell + " --trajectory -1").code == 1);
+  CHECK(ukms(kCell + " --trajectory abc").code == 1);
+  CHECK(ukms("/nonexistent/cell.yaml").code == 2);
+  CHECK(ukms(kCell + " --path nope").code == 2);
+}
