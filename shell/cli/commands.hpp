@@ -22,6 +22,7 @@ int run_plugins(Context&);
 int run_path(Context&);
 int run_fk(Context&);
 int run_ik(Context&);
+int run_convert(Context&);
 int run_render(Context&);
 int run_export(Context&);
 

@@ -141,6 +141,12 @@ class CellReader {
     ObjectPtr object = std::move(*made);
     const bool robot = as_robot(*object) != nullptr;
     set_properties(*object, entry, what);
+    std::optional<PoseValue> origin_as_read;
+    if (const YAML::Node o = entry["origin"]) {
+      PropertyValue v;
+      io_detail::ValueProblem ignored;
+      if (io_detail::read_property(*object->property("origin"), o, v, ignored)) origin_as_read = std::get<PoseValue>(v);
+    }
 
     std::string kept;
     for (const auto& kv : entry) {
@@ -158,6 +164,7 @@ class CellReader {
     }
     names_.insert(name);
     if (!kept.empty()) cell_.kept.nodes.emplace(*id, close_kept(kept));
+    if (origin_as_read) cell_.kept.origins.emplace(*id, *origin_as_read);
     if (robot) {
       if (const YAML::Node s = entry["solver"]) {
         const std::string solver = scalar(s, "solver");

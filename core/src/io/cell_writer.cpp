@@ -86,6 +86,7 @@ class CellWriter {
       if (info.read_only) continue;
       Expected<PropertyValue> value = object.get(info.key);
       if (!value) continue;
+      if (info.key == "origin") value = origin_value(id, object, std::move(*value));
       pad(out_, field);
       out_ += info.key;
       out_ += ": ";
@@ -108,6 +109,14 @@ class CellWriter {
       out_ += "children:\n";
       for (NodeId c : children) write_node(c, field + 2);
     }
+  }
+
+  // The origin as the file wrote it while it still gives the object's pose exactly.
+  PropertyValue origin_value(NodeId id, const Object3D& object, PropertyValue current) const {
+    const auto it = cell_.kept.origins.find(id);
+    if (it != cell_.kept.origins.end() && to_pose(it->second).matrix() == object.origin().matrix())
+      return it->second;
+    return current;
   }
 
   // The entry exactly as loaded, but with the node's current name, so renaming a

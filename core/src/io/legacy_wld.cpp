@@ -362,6 +362,9 @@ class WldImporter {
           Colour{static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]),
                  c.size() == 4 ? static_cast<float>(c[3]) : 1.0f});
     }
+    // The legacy simulation moved joint-interpolated from one stored point to the next.
+    set(*o, b, b.fields.empty() ? required(b, "Target") : b.fields.front(), "move_type", std::string("joint"));
+    set(*o, b, b.fields.empty() ? required(b, "Target") : b.fields.front(), "speed", 100.0);
     const WldField& target = required(b, "Target");
     const auto t = numbers(b, target, 6, 6);
     set(*o, b, target, "origin", PoseValue{t[0], t[1], t[2], t[3], t[4], t[5]});
@@ -460,6 +463,22 @@ Expected<WorkCell> import_legacy_wld(const std::filesystem::path& path, const Re
   Expected<WorkCell> cell = import_wld_text(*text, path.string(), registry, warnings);
   if (cell) cell->source = path;
   return cell;
+}
+
+}  // namespace ukms
+
+namespace ukms {
+
+bool is_legacy_wld_path(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".wld";
+}
+
+Expected<WorkCell> open_work_cell(const std::filesystem::path& path, const Registry& registry,
+                                  std::vector<std::string>* warnings) {
+  return is_legacy_wld_path(path) ? import_legacy_wld(path, registry, warnings)
+                                  : load_work_cell(path, registry, warnings);
 }
 
 }  // namespace ukms

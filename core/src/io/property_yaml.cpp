@@ -1,11 +1,15 @@
 #include "property_yaml.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "yaml_text.hpp"
 
 namespace ukms::io_detail {
 namespace {
+
+// No length in mm or angle in deg is this large; refusing it keeps unit conversions finite.
+constexpr double kMaxMagnitude = 1e15;
 
 std::string describe(const YAML::Node& n) {
   if (n.IsScalar()) return "'" + n.Scalar() + "'";
@@ -25,6 +29,8 @@ bool read_number(const YAML::Node& n, double& out, ValueProblem& p, const std::s
   if (!v)
     return fail(p, n, "expected a number" + (unit.empty() ? "" : " (" + unit + ")") + ", got " +
                           describe(n));
+  if (std::abs(*v) > kMaxMagnitude)
+    return fail(p, n, "the number " + n.Scalar() + " is out of range (magnitude above 1e15)");
   out = *v;
   return true;
 }
@@ -237,6 +243,7 @@ void write_property(std::string& out, const PropertyInfo& info, const PropertyVa
         out += "[]";
         return;
       }
+      if (!out.empty() && out.back() == ' ') out.pop_back();  // "key:" then the rows
       const std::string pad(static_cast<std::size_t>(indent), ' ');
       for (const auto& row : rows) {
         out += '\n';

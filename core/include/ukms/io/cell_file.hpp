@@ -35,4 +35,12 @@ Status save_work_cell(const WorkCell& cell, const std::filesystem::path& path);
 Expected<WorkCell> import_legacy_wld(const std::filesystem::path& path, const Registry& registry,
                                      std::vector<std::string>* warnings = nullptr);
 
+/// True when `path` names a legacy file (extension .wld, any case).
+bool is_legacy_wld_path(const std::filesystem::path& path);
+
+/// load_work_cell, or import_legacy_wld for a .wld file: what a command that takes
+/// a CELL argument calls.
+Expected<WorkCell> open_work_cell(const std::filesystem::path& path, const Registry& registry,
+                                  std::vector<std::string>* warnings = nullptr);
+
 }  // namespace ukms

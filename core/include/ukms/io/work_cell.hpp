@@ -30,6 +30,10 @@ struct KeptYaml {
   std::unordered_map<NodeId, std::string> nodes;  ///< unknown keys of known objects
   std::map<std::string, std::string> paths;       ///< by path name
   std::map<std::pair<std::string, std::size_t>, std::string> moves;  ///< by path name, move index
+  /// Origins as the file wrote them (mm, deg): saved again while the object's origin
+  /// is still the pose they give, so a yaw of 270 stays 270 and saving is stable
+  /// even at gimbal lock.
+  std::unordered_map<NodeId, PoseValue> origins;
   bool empty() const {
     return top_level.empty() && view.empty() && nodes.empty() && paths.empty() && moves.empty();
   }

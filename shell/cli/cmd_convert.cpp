@@ -1,0 +1,55 @@
+// ukms convert IN -o OUT: a legacy .wld file (thesis Appendix 2) to a YAML work cell,
+// or a YAML cell loaded and saved again (the round trip that must lose nothing:
+// objects of absent plugins and unknown keys are written back as they were).
+// Warnings go to stderr (or into the JSON). Exit 2 when IN cannot be read or OUT
+// cannot be written; OUT is then left as it was (the save is atomic).
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "ukms/io/cell_file.hpp"
+
+namespace ukms::cli {
+
+int run_convert(Context& ctx) {
+  if (ctx.args.positional.size() != 1) {
+    *ctx.err << ctx.program << ": expects one input file (IN)\nusage: ukms convert IN -o OUT\n";
+    return kExitUsage;
+  }
+  const auto out = ctx.args.value("-o");
+  if (!out || out->empty()) {
+    *ctx.err << ctx.program << ": missing -o OUT\nusage: ukms convert IN -o OUT\n";
+    return kExitUsage;
+  }
+  if (int rc = ctx.load_plugins(); rc != kExitOk) return rc;
+
+  const std::filesystem::path in = ctx.args.positional[0];
+  std::vector<std::string> warnings;
+  Expected<WorkCell> cell = open_work_cell(in, *ctx.registry, &warnings);
+  if (!cell) {
+    *ctx.err << ctx.program << ": " << cell.error().message << "\n";
+    return kExitInput;
+  }
+  if (!ctx.json)
+    for (const std::string& w : warnings) *ctx.err << ctx.program << ": warning: " << w << "\n";
+  if (Status s = save_work_cell(*cell, *out); !s) {
+    *ctx.err << ctx.program << ": " << s.message() << "\n";
+    return kExitInput;
+  }
+  if (ctx.json) {
+    *ctx.out << nlohmann::json{{"input", in.string()},
+                               {"output", *out},
+                               {"legacy", is_legacy_wld_path(in)},
+                               {"objects", cell->scene.size()},
+                               {"paths", cell->paths.size()},
+                               {"warnings", warnings}}
+                    .dump(2)
+             << "\n";
+  } else {
+    *ctx.out << "wrote " << *out << ": " << cell->scene.size() << " objects, " << cell->paths.size()
+             << (cell->paths.size() == 1 ? " path" : " paths") << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace ukms::cli

@@ -1,0 +1,22 @@
+# libFuzzer targets (clang): fuzz-cell_yaml (the YAML loader) and fuzz-wld (the
+# legacy .wld parser and importer), with the seed corpus in corpus/<name>/.
+# Configure a separate build for them, the whole tree instrumented:
+#   CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+#     -DUKMS_BUILD_FUZZ=ON -DUKMS_BUILD_SHELL=OFF -DUKMS_SANITIZE=address,undefined \
+#     -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link
+#   cmake --build build-fuzz --target fuzz-cell_yaml fuzz-wld
+#   build-fuzz/bin/fuzz-cell_yaml -runs=10000000 tests/fuzz/corpus/cell_yaml
+# A short run of each is a ctest ("fuzz: <name> short run"); the normal suite
+# replays the corpus with mutations on any compiler (tests/unit/io).
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(WARNING "UKMS_BUILD_FUZZ needs clang (libFuzzer); the fuzz targets are skipped")
+  return()
+endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz_targets.cmake)
+foreach(_name ${UKMS_FUZZ_TARGETS})
+  ukms_add_fuzz_executable(fuzz-${_name} ${_name} LIBFUZZER)
+  add_test(NAME "fuzz: ${_name} short run"
+    COMMAND fuzz-${_name} -runs=20000 -max_len=8192 -timeout=10 -seed=1
+            ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${_name})
+  set_tests_properties("fuzz: ${_name} short run" PROPERTIES TIMEOUT 300)
+endforeach()

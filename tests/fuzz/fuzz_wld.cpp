@@ -1,0 +1,35 @@
+// libFuzzer target: the legacy .wld parser and importer. Any input either fails
+// with a message naming the source, or imports; an imported cell saves as YAML
+// that loads and saves to the same text.
+#include <cstdio>
+#include <cstdlib>
+#include <string_view>
+
+#include "fuzz_registry.hpp"
+#include "ukms/io/cell_file.hpp"
+#include "ukms/io/legacy_wld.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace ukms;
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  auto cell = import_wld_text(text, "fuzz.wld", fuzz::registry());
+  if (!cell) {
+    if (cell.error().message.rfind("fuzz.wld", 0) != 0) {
+      std::fprintf(stderr, "error without the source name: %s\n", cell.error().message.c_str());
+      std::abort();
+    }
+    return 0;
+  }
+  const std::string first = work_cell_to_yaml(*cell);
+  auto again = parse_work_cell(first, "converted.yaml", fuzz::registry());
+  if (!again) {
+    std::fprintf(stderr, "converted cell does not load: %s\n--- yaml ---\n%s\n", again.error().message.c_str(),
+                 first.c_str());
+    std::abort();
+  }
+  if (work_cell_to_yaml(*again) != first) {
+    std::fprintf(stderr, "converted cell: save, load, save differs\n%s\n", first.c_str());
+    std::abort();
+  }
+  return 0;
+}

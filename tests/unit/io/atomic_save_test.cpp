@@ -1,0 +1,62 @@
+// Saving is atomic (DESIGN.md section 6): a save that fails while writing or while
+// renaming leaves the original file as it was and no temporary file behind.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "registry_fixture.hpp"
+#include "ukms/io/atomic_file.hpp"
+#include "ukms/io/cell_file.hpp"
+
+using namespace ukms;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fresh_dir(const char* name) {
+  const fs::path dir = fs::path(UKMS_BINARY_DIR) / "test-io-tmp" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::size_t files_in(const fs::path& dir) {
+  return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+
+}  // namespace
+
+TEST_CASE("a save that fails at the write or the rename leaves the original intact") {
+  auto cell = load_work_cell(test::example_path("case_study_1.yaml"), test::built_plugins());
+  REQUIRE(cell.has_value());
+  for (AtomicWriteFault fault : {AtomicWriteFault::write, AtomicWriteFault::rename}) {
+    const fs::path dir = fresh_dir(fault == AtomicWriteFault::write ? "write" : "rename");
+    const fs::path file = dir / "cell.yaml";
+    const std::string original = "ukms: 1\n# the user's previous version\n";
+    std::ofstream(file) << original;
+
+    inject_atomic_write_fault(fault);
+    const Status s = save_work_cell(*cell, file);
+    REQUIRE_FALSE(s.is_ok());
+    CHECK(s.message().find(file.string()) != std::string::npos);
+    CHECK(s.message().find("(injected)") != std::string::npos);
+    CHECK(*read_file(file) == original);
+    CHECK(files_in(dir) == 1);  // no temporary left behind
+
+    // The fault is one-shot: the next save works and replaces the file.
+    REQUIRE(save_work_cell(*cell, file).is_ok());
+    CHECK(*read_file(file) == work_cell_to_yaml(*cell));
+    CHECK(files_in(dir) == 1);
+  }
+}
+
+TEST_CASE("saving into a folder that does not exist fails with the path named") {
+  auto cell = load_work_cell(test::example_path("case_study_2.yaml"), test::built_plugins());
+  REQUIRE(cell.has_value());
+  const fs::path file = fs::path(UKMS_BINARY_DIR) / "test-io-tmp" / "no such folder" / "cell.yaml";
+  const Status s = save_work_cell(*cell, file);
+  REQUIRE_FALSE(s.is_ok());
+  CHECK(s.message().find("no such folder") != std::string::npos);
+  CHECK_FALSE(fs::exists(file));
+}
