@@ -174,6 +174,15 @@ void Editor::open_pendant() {
   }
 }
 
+bool Editor::show_panel(std::string_view name) {
+  if (name == "pendant") open_pendant();
+  else if (name == "paths") show_paths_ = true;
+  else if (name == "plugins") show_plugins_ = true;
+  else if (name == "model") show_gpf_wizard_ = registry_.object_type("robot.gpf") != nullptr;
+  else return false;
+  return true;
+}
+
 void Editor::build_ui(double dt) {
   probe_.next_frame();
   if (seen_generation_ != document_.generation()) {
@@ -244,6 +253,7 @@ Status Editor::render_scene(int fb_width, int fb_height) {
   frame.selected = selected_node();
   build_overlay();
   frame.overlay = &overlay_;
+  frame.markers = &markers_;
   stats_ = renderer_.draw(document_.cell().scene, frame);
   glViewport(0, 0, fb_width, fb_height);
   return Status::ok();

@@ -99,6 +99,9 @@ class Editor {
   Status add_object(const std::string& type_id);
   void delete_selection();
   void open_pendant();
+  /// Opens a panel by name: "pendant", "paths", "plugins", "model". False for an
+  /// unknown name.
+  bool show_panel(std::string_view name);
 
  private:
   enum class FileAction { none, open, save_as, import_wld, load_plugin };
@@ -152,7 +155,7 @@ class Editor {
   Document document_;
   UiProbe probe_;
   render::SceneRenderer renderer_;
-  render::LineBatch overlay_;
+  render::LineBatch overlay_, markers_;
   render::Camera camera_;
   render::FrameStats stats_;
   std::uint64_t seen_generation_ = 0;

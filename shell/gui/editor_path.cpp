@@ -71,8 +71,9 @@ void Editor::advance_simulation(double dt) {
 }
 
 void Editor::path_window() {
-  ImGui::SetNextWindowPos(ImVec2(330, 90), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(560, 470), ImGuiCond_FirstUseEver);
+  // Along the bottom of the work area: the robot and the pendant stay in view.
+  ImGui::SetNextWindowPos(ImVec2(318, std::max(80.0f, display_.y - 330)), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(std::clamp(display_.x - 760.0f, 300.0f, 520.0f), 296), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Path and simulation", &show_paths_)) {
     ImGui::End();
     return;
@@ -101,7 +102,7 @@ void Editor::path_window() {
   std::optional<std::size_t> move_up, move_down, remove;
   bool edited = false;
   if (ImGui::BeginTable("##moves", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY,
-                        ImVec2(0, 190))) {
+                        ImVec2(0, 120))) {
     ImGui::TableSetupScrollFreeze(0, 1);
     ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, 22);
     ImGui::TableSetupColumn("target");

@@ -94,11 +94,12 @@ void Editor::scene_labels() {
 
 void Editor::build_overlay() {
   overlay_.clear();
+  markers_.clear();
   const WorkCell& cell = document_.cell();
   if (show_grid_) add_grid_for(overlay_);
-  if (show_link_frames_) render::add_link_frames(overlay_, cell.scene, 150);
-  render::add_target_frames(overlay_, cell.scene, 80);
-  render::add_paths(overlay_, cell, current_path_);
+  if (show_link_frames_) render::add_link_frames(markers_, cell.scene, 150);
+  render::add_target_frames(markers_, cell.scene, 80);
+  render::add_paths(markers_, cell, current_path_);
   if (!simulation_.solution) return;
   // Findings marked where they are on the path: between the previous target (or
   // the start) and the segment's target, at the finding's fraction.
@@ -117,7 +118,7 @@ void Editor::build_overlay() {
     const Colour c = f.severity == Severity::error     ? Colour{1.0f, 0.15f, 0.1f, 1}
                      : f.severity == Severity::warning ? Colour{1.0f, 0.75f, 0.1f, 1}
                                                        : Colour{0.5f, 0.7f, 1.0f, 1};
-    overlay_.add_cross(a + (b - a) * f.fraction, 60, c);
+    markers_.add_cross(a + (b - a) * f.fraction, 60, c);
   }
 }
 

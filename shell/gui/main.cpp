@@ -1,5 +1,6 @@
-// ukms-shell [CELL] [--screenshot FILE.png --frames N] [--size WxH] [--plugin-path DIR]
-//            [--plugin FILE] [--no-default-plugins]
+// ukms-shell [CELL] [--screenshot FILE.png --frames N] [--size WxH] [--select NAME]
+//            [--show pendant|paths|plugins|model]... [--plugin-path DIR] [--plugin FILE]
+//            [--no-default-plugins]
 // The desktop editor in a GLFW window (OpenGL 3.3 core). With --screenshot it draws
 // N frames (default 30), saves the window's image and exits. Exit codes as `ukms`:
 // 0 ok, 1 usage, 2 input (cell file, screenshot file), 4 plugin, 5 no display/GL.
@@ -22,14 +23,16 @@
 namespace {
 
 struct Options {
-  std::string cell, screenshot;
+  std::string cell, screenshot, select;
+  std::vector<std::string> panels;
   int frames = 30, width = 1280, height = 720;
   ukms::PluginSearch plugins;
 };
 
 int usage(const std::string& why) {
   std::cerr << "ukms-shell: " << why
-            << "\nusage: ukms-shell [CELL] [--screenshot FILE.png --frames N] [--size WxH]\n"
+            << "\nusage: ukms-shell [CELL] [--screenshot FILE.png --frames N] [--size WxH] [--select NAME]\n"
+               "                  [--show pendant|paths|plugins|model]...\n"
                "                  [--plugin-path DIR] [--plugin FILE] [--no-default-plugins]\n";
   return 1;
 }
@@ -50,7 +53,8 @@ int main(int argc, char** argv) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string* { return i + 1 < args.size() ? &args[++i] : nullptr; };
     if (a == "--help" || a == "-h") {
-      std::cout << "usage: ukms-shell [CELL] [--screenshot FILE.png --frames N] [--size WxH]\n"
+      std::cout << "usage: ukms-shell [CELL] [--screenshot FILE.png --frames N] [--size WxH] [--select NAME]\n"
+                   "                  [--show pendant|paths|plugins|model]...\n"
                    "                  [--plugin-path DIR] [--plugin FILE] [--no-default-plugins]\n";
       return 0;
     } else if (a == "--screenshot") {
@@ -66,6 +70,14 @@ int main(int argc, char** argv) {
       if (x == std::string::npos || !parse_int(v->substr(0, x), opt.width) || !parse_int(v->substr(x + 1), opt.height) ||
           opt.width < 320 || opt.height < 240)
         return usage("--size needs WxH, at least 320x240");
+    } else if (a == "--select") {
+      const auto* v = value();
+      if (!v) return usage("--select needs an object name");
+      opt.select = *v;
+    } else if (a == "--show") {
+      const auto* v = value();
+      if (!v) return usage("--show needs a panel: pendant, paths, plugins or model");
+      opt.panels.push_back(*v);
     } else if (a == "--plugin-path") {
       const auto* v = value();
       if (!v) return usage("--plugin-path needs a folder");
@@ -133,6 +145,18 @@ int main(int argc, char** argv) {
       }
       for (const auto& w : editor.document().warnings()) std::cerr << "ukms-shell: warning: " << w << "\n";
     }
+    if (!opt.select.empty()) {
+      if (!editor.document().cell().scene.find(opt.select)) {
+        std::cerr << "ukms-shell: --select: no object named '" << opt.select << "'\n";
+        rc = 1;
+      }
+      editor.select(opt.select);
+    }
+    for (const auto& p : opt.panels)
+      if (!editor.show_panel(p)) {
+        std::cerr << "ukms-shell: --show: '" << p << "' is not pendant, paths, plugins or model\n";
+        rc = 1;
+      }
     glfwSetWindowTitle(window, ("UKMS - " + (opt.cell.empty() ? std::string("new cell") : opt.cell)).c_str());
     for (int frame = 1; rc == 0; ++frame) {
       glfwPollEvents();

@@ -33,10 +33,12 @@ Expected<Image> render_picture(const WorkCell& cell, const PictureRequest& r) {
     const Eigen::AlignedBox3d b = renderer.cache().bounds();
     add_grid(overlay, grid_spacing_for(b), 10);
   }
-  if (r.link_frames) add_link_frames(overlay, cell.scene, 150);
-  if (r.target_frames) add_target_frames(overlay, cell.scene, 80);
-  if (r.paths) add_paths(overlay, cell);
+  LineBatch markers;
+  if (r.link_frames) add_link_frames(markers, cell.scene, 150);
+  if (r.target_frames) add_target_frames(markers, cell.scene, 80);
+  if (r.paths) add_paths(markers, cell);
   frame.overlay = &overlay;
+  frame.markers = &markers;
   renderer.draw(cell.scene, frame);
   glFinish();
   return read_framebuffer(r.width, r.height);

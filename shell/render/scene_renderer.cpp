@@ -111,10 +111,10 @@ SceneRenderer::SceneRenderer() = default;
 
 SceneRenderer::~SceneRenderer() {
   if (!initialised()) return;
-  const GLuint buffers[] = {mesh_vbo_, mesh_ebo_, scene_line_vbo_, overlay_vbo_};
-  glDeleteBuffers(4, buffers);
-  const GLuint arrays[] = {mesh_vao_, scene_line_vao_, overlay_vao_, background_vao_};
-  glDeleteVertexArrays(4, arrays);
+  const GLuint buffers[] = {mesh_vbo_, mesh_ebo_, scene_line_vbo_, overlay_vbo_, markers_vbo_};
+  glDeleteBuffers(5, buffers);
+  const GLuint arrays[] = {mesh_vao_, scene_line_vao_, overlay_vao_, markers_vao_, background_vao_};
+  glDeleteVertexArrays(5, arrays);
 }
 
 Status SceneRenderer::init() {
@@ -153,7 +153,8 @@ Status SceneRenderer::init() {
   glVertexAttribPointer(kColour, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(MeshVertex),
                         reinterpret_cast<void*>(offsetof(MeshVertex, rgba)));
 
-  for (auto [vao, vbo] : {std::pair{&scene_line_vao_, &scene_line_vbo_}, std::pair{&overlay_vao_, &overlay_vbo_}}) {
+  for (auto [vao, vbo] : {std::pair{&scene_line_vao_, &scene_line_vbo_}, std::pair{&overlay_vao_, &overlay_vbo_},
+                          std::pair{&markers_vao_, &markers_vbo_}}) {
     glGenVertexArrays(1, vao);
     glGenBuffers(1, vbo);
     glBindVertexArray(*vao);
@@ -198,19 +199,17 @@ void SceneRenderer::upload(const CacheUpdate& u) {
                     &l[u.line_vertices.begin]);
 }
 
-void SceneRenderer::draw_lines(unsigned vao, unsigned vbo, const std::vector<LineVertex>& lines,
-                               bool upload_all) {
+void SceneRenderer::draw_lines(unsigned vao, unsigned vbo, std::size_t& capacity,
+                               const std::vector<LineVertex>& lines) {
   if (lines.empty()) return;
   glBindVertexArray(vao);
-  if (upload_all) {
-    glBindBuffer(GL_ARRAY_BUFFER, vbo);
-    const std::size_t bytes = lines.size() * sizeof(LineVertex);
-    if (bytes > overlay_capacity_) {
-      overlay_capacity_ = bytes * 2;
-      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(overlay_capacity_), nullptr, GL_STREAM_DRAW);
-    }
-    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(bytes), lines.data());
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  const std::size_t bytes = lines.size() * sizeof(LineVertex);
+  if (bytes > capacity) {
+    capacity = bytes * 2;
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(capacity), nullptr, GL_STREAM_DRAW);
   }
+  glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(bytes), lines.data());
   glDrawArrays(GL_LINES, 0, GLsizei(lines.size()));
 }
 
@@ -286,7 +285,13 @@ FrameStats SceneRenderer::draw(const Scene& scene, const FrameSettings& s) {
     ++stats.draw_calls;
   }
   if (s.overlay && !s.overlay->vertices().empty()) {
-    draw_lines(overlay_vao_, overlay_vbo_, s.overlay->vertices(), true);
+    draw_lines(overlay_vao_, overlay_vbo_, overlay_capacity_, s.overlay->vertices());
+    ++stats.draw_calls;
+  }
+  if (s.markers && !s.markers->vertices().empty()) {
+    glDisable(GL_DEPTH_TEST);
+    draw_lines(markers_vao_, markers_vbo_, markers_capacity_, s.markers->vertices());
+    glEnable(GL_DEPTH_TEST);
     ++stats.draw_calls;
   }
 

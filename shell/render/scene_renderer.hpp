@@ -19,7 +19,10 @@ struct FrameSettings {
   int x = 0, y = 0;                ///< viewport origin (GL: from the bottom left)
   Camera camera;
   std::optional<NodeId> selected;  ///< drawn tinted and outlined
-  const LineBatch* overlay = nullptr;
+  const LineBatch* overlay = nullptr;  ///< depth-tested (grid, axes)
+  /// Drawn over everything (link frames, targets, paths, findings): what must stay
+  /// visible inside and behind solids.
+  const LineBatch* markers = nullptr;
   Colour background_top{0.20f, 0.23f, 0.28f, 1};
   Colour background_bottom{0.42f, 0.45f, 0.50f, 1};
   Colour selection_colour{1.0f, 0.60f, 0.05f, 1};
@@ -54,7 +57,7 @@ class SceneRenderer {
 
  private:
   void upload(const CacheUpdate& update);
-  void draw_lines(unsigned vao, unsigned vbo, const std::vector<LineVertex>& lines, bool upload_all);
+  void draw_lines(unsigned vao, unsigned vbo, std::size_t& capacity, const std::vector<LineVertex>& lines);
 
   GeometryCache cache_;
   CacheUpdate pending_;  // synced but not yet uploaded
@@ -64,6 +67,8 @@ class SceneRenderer {
   unsigned overlay_vao_ = 0, overlay_vbo_ = 0;
   unsigned background_vao_ = 0;
   std::size_t overlay_capacity_ = 0;
+  unsigned markers_vao_ = 0, markers_vbo_ = 0;
+  std::size_t markers_capacity_ = 0;
   float max_line_width_ = 1.0f;
 };
 
