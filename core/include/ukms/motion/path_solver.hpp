@@ -4,9 +4,18 @@
 //
 // Solution choice per target: a configuration pinned on the target wins (the
 // nearest solution that matches it); otherwise the solution nearest the previous
-// target's joints (weighted joint distance) among those within the limits and not
-// singular; the first target starts from the robot's current joints. Linear and
-// circular moves arrive where the tracked motion arrives (branch continuity).
+// target's joints (weighted joint distance) among those within the limits, a singular
+// one giving way to a regular one of the same arm/elbow branch (solution_choice.hpp);
+// the first target starts from the robot's current joints. Linear and circular moves
+// arrive where the tracked motion arrives (branch continuity). Every choice says
+// which rule decided (TargetSolution::rule, explanation).
+//
+// Branch continuity is judged by the signed singularity measures (singularity.hpp),
+// not by the thesis' A/E/W indicators alone: W = sign(s . y5) follows theta6 and can
+// flip on a perfectly continuous motion; such flips are reported as indicator_change
+// (info). Crossing a singularity, a joint limit, an unreachable stretch or a branch
+// jump stops the move (error findings); the robot stops there, so the cycle time and
+// the trajectory end at the start of the first move that cannot run.
 //
 // Interpolation: joint moves are synchronised (all joints start and stop together,
 // straight in joint space) with a trapezoidal profile whose limits are each joint's
