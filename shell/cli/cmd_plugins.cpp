@@ -1,6 +1,7 @@
 // ukms plugins [--inspect FILE]: what is loaded, what each plugin provides, and
 // every rejected candidate with its reason. Exits 0 even when candidates fail;
 // --inspect exits 4 when its file does not load.
+#include <algorithm>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -15,6 +16,38 @@ nlohmann::json to_json(const PluginRecord& r) {
           {"version", r.version},      {"description", r.description},
           {"object_types", r.object_types}, {"solvers", r.solvers},
           {"exporters", r.exporters}};
+}
+
+// What a loaded plugin provides, with the labels a user picks from (menus, --solver,
+// --format): object type label and category, solver kind, exporter extensions.
+nlohmann::json provides_json(const Registry& registry, const PluginRecord& r) {
+  nlohmann::json out = nlohmann::json::array();
+  if (r.state != PluginState::loaded) return out;
+  for (const auto& id : r.object_types)
+    if (const auto* t = registry.object_type(id))
+      out.push_back({{"kind", "object_type"}, {"id", id}, {"label", t->info.label}, {"category", t->info.category}});
+  for (const auto& id : r.solvers)
+    if (const IkSolver* s = registry.solver(id))
+      out.push_back({{"kind", "solver"}, {"id", id}, {"label", std::string(s->label())},
+                     {"solver_kind", s->kind() == SolverKind::analytic ? "analytic" : "numeric"}});
+  for (const auto& id : r.exporters)
+    if (const Exporter* e = registry.exporter(id))
+      out.push_back({{"kind", "exporter"}, {"id", id}, {"label", std::string(e->label())},
+                     {"extensions", e->extensions()}});
+  return out;
+}
+
+// "14 candidates: 5 loaded, 5 rejected, 3 failed, 1 shadowed" (states with a count).
+std::string summary(std::span<const PluginRecord> records) {
+  std::string text = std::to_string(records.size()) + (records.size() == 1 ? " plugin" : " plugins") + ":";
+  const char* separator = " ";
+  for (PluginState state : {PluginState::loaded, PluginState::rejected, PluginState::failed, PluginState::shadowed}) {
+    const auto n = std::count_if(records.begin(), records.end(), [&](const PluginRecord& r) { return r.state == state; });
+    if (n == 0) continue;
+    text += separator + std::to_string(n) + " " + std::string(to_string(state));
+    separator = ", ";
+  }
+  return text;
 }
 
 void print_text(std::ostream& out, std::span<const PluginRecord> records) {
@@ -48,17 +81,28 @@ int run_plugins(Context& ctx) {
   }
   if (auto file = ctx.args.value("--inspect")) {
     const PluginRecord& r = ctx.registry->load(*file);
-    if (ctx.json) *ctx.out << to_json(r).dump(2) << "\n";
-    else print_text(*ctx.out, {&r, 1});
+    if (ctx.json) {
+      nlohmann::json j = to_json(r);
+      j["provides"] = provides_json(*ctx.registry, r);
+      *ctx.out << j.dump(2) << "\n";
+    } else {
+      print_text(*ctx.out, {&r, 1});
+    }
     return r.state == PluginState::loaded ? kExitOk : kExitPlugin;
   }
   if (int rc = ctx.load_plugins(); rc != kExitOk) return rc;
+  const auto records = ctx.registry->plugins();
   if (ctx.json) {
     nlohmann::json all = nlohmann::json::array();
-    for (const PluginRecord& r : ctx.registry->plugins()) all.push_back(to_json(r));
+    for (const PluginRecord& r : records) {
+      nlohmann::json j = to_json(r);
+      j["provides"] = provides_json(*ctx.registry, r);
+      all.push_back(std::move(j));
+    }
     *ctx.out << nlohmann::json{{"plugins", all}}.dump(2) << "\n";
   } else {
-    print_text(*ctx.out, ctx.registry->plugins());
+    print_text(*ctx.out, records);
+    *ctx.out << summary(records) << "\n";
   }
   return kExitOk;
 }

@@ -50,7 +50,7 @@ TEST_CASE("Chain::create names the row and field of a bad spec") {
   }
 }
 
-TEST_CASE("a valid spec keeps its values; the joint map defaults to identity") {
+TEST_CASE("a valid spec keeps its values, the joint map defaults to identity") {
   const Chain c = irb6400();
   CHECK(c.dof() == 6);
   CHECK(c.joint_map().size() == 6);

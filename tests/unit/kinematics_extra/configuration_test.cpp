@@ -48,7 +48,7 @@ TEST_CASE("the thesis' solution order: +++, +-+, -++, --+, ++-, +--, -+-, ---") 
   CHECK(to_string(Configuration{}) == "0,0,0");
 }
 
-TEST_CASE("the wrist flip (q4 + 180, -q5, q6 + 180) keeps the pose and A, E; it flips W") {
+TEST_CASE("the wrist flip (q4 + 180, -q5, q6 + 180) keeps the pose and A, E, it flips W") {
   constexpr std::uint32_t kSeed = 4242;
   std::cout << "wrist flip: seed " << kSeed << "\n";
   std::mt19937 rng(kSeed);

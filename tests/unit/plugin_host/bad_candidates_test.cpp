@@ -83,7 +83,7 @@ TEST_CASE("a rejected plugin's register function never runs") {
   CHECK(std::getenv("UKMS_FIXTURE_RAN_good_objects") != nullptr);
 }
 
-TEST_CASE("nothing of a failed plugin is registered; the good ones are") {
+TEST_CASE("nothing of a failed plugin is registered, the good ones are") {
   Registry registry;
   discover_fixture_dir(registry);
   CHECK(registry.object_type("fixture.doomed") == nullptr);  // entry_throws staged it, then threw

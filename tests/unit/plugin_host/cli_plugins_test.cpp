@@ -41,6 +41,7 @@ TEST_CASE("ukms plugins --plugin-path DIR lists every candidate with its reason 
            "shadowed  fixture.duplicate 2.0",
            "reason: plugin id 'fixture.duplicate' is already provided by ",
            "failed  fixture.type_clash 1.0",
+           "\n14 plugins: 4 loaded, 5 rejected, 4 failed, 1 shadowed\n",
        }) {
     CAPTURE(line);
     CHECK(r.out.find(line) != std::string::npos);
@@ -63,6 +64,21 @@ TEST_CASE("ukms plugins --json gives one record per candidate") {
   CHECK(state_of["not_elf"] == "rejected");
   CHECK(state_of["unresolved_symbol"] == "failed");
   CHECK(state_of["dup_second"] == "shadowed");
+  // A loaded plugin's "provides" has what users pick from: labels, solver kind, extensions.
+  for (const auto& p : plugins) {
+    if (p["id"] != "fixture.good") {
+      if (p["state"] != "loaded") CHECK(p["provides"].empty());
+      continue;
+    }
+    const auto& provides = p["provides"];
+    REQUIRE(provides.size() == 4);
+    CHECK(provides[0] == nlohmann::json{{"kind", "object_type"}, {"id", "fixture.widget"}, {"label", "Widget"},
+                                        {"category", "Fixtures"}});
+    CHECK(provides[2] == nlohmann::json{{"kind", "solver"}, {"id", "fixture.planar1"},
+                                        {"label", "Fixture: one revolute joint"}, {"solver_kind", "analytic"}});
+    CHECK(provides[3] == nlohmann::json{{"kind", "exporter"}, {"id", "fixture.csv"}, {"label", "Fixture CSV"},
+                                        {"extensions", {".csv"}}});
+  }
   for (const auto& p : plugins) {
     CHECK(p.contains("reason"));
     CHECK(p.contains("solvers"));
@@ -112,7 +128,7 @@ TEST_CASE("ukms --plugin FILE with a good file loads it") {
   CHECK(r.out.find("loaded  fixture.good 1.2.3") != std::string::npos);
 }
 
-TEST_CASE("ukms plugins --inspect FILE shows one file; a bad one exits 4") {
+TEST_CASE("ukms plugins --inspect FILE shows one file, a bad one exits 4") {
   ScratchDir dir("cli-inspect");
   const RunResult good = ukms_cli({"plugins", "--inspect", fixture("good_objects").string(), "--json"}, dir.path());
   REQUIRE(good.exit_code == 0);

@@ -72,7 +72,7 @@ TEST_CASE("attach refuses cycles and keeps the tree") {
   CHECK(scene.parent(c) == kRootNode);
 }
 
-TEST_CASE("remove takes the whole subtree and frees its names; the root stays") {
+TEST_CASE("remove takes the whole subtree and frees its names, the root stays") {
   Scene scene;
   const NodeId a = *scene.add(group_at(), "a");
   const NodeId b = *scene.add(group_at(), "b", a);
@@ -93,7 +93,7 @@ TEST_CASE("remove takes the whole subtree and frees its names; the root stays") 
   CHECK(scene.contains(d));
 }
 
-TEST_CASE("rename keeps names unique; renaming to the same name is fine") {
+TEST_CASE("rename keeps names unique, renaming to the same name is fine") {
   Scene scene;
   const NodeId a = *scene.add(group_at(), "a");
   const NodeId b = *scene.add(group_at(), "b");
