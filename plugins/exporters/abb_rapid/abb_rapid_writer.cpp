@@ -160,7 +160,8 @@ class Writer {
         ++end;
       }
       for (std::size_t idx : data) declared[idx] = true;
-      const std::string name = points_.names().make(module_ + "_" + std::to_string(++part));
+      // Leaves room for "_run" within the 32-character identifier limit.
+      const std::string name = points_.names().make(module_.substr(0, 22) + "_" + std::to_string(++part));
       std::vector<std::string> body;
       emit_steps(steps, begin, end, body);
       files.push_back({name + ".mod", module_text(name, name + "_run", false, data, body)});

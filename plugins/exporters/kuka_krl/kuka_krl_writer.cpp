@@ -86,7 +86,7 @@ class Writer {
     name_rules.prefix = "PRG";
     const std::string name = sanitize_identifier(program_.name.empty() ? "PATH" : program_.name, name_rules);
     const Pose user_T_base = program_.base_T_user_frame.inverse();
-    std::vector<Step> steps;
+    std::vector<Step>& steps = steps_;
     for (std::size_t i = 0; i < program_.moves.size(); ++i) {
       const ProgramMove& m = program_.moves[i];
       Step s;
@@ -166,7 +166,7 @@ class Writer {
     std::vector<std::string> body;
     double vel_cp = -1, vel_ptp = -1, cdis = -1, cptp = -1;
     for (std::size_t i = begin; i < end; ++i) {
-      const Step& s = steps_at(i);
+      const Step& s = steps_[i];
       const ProgramMove& m = program_.moves[i];
       for (const std::string& c : s.comments) body.push_back("; " + c);
       const bool joint_form = m.type == MoveType::joint && !cartesian_;
@@ -207,18 +207,6 @@ class Writer {
       decls.push_back(p.joint_form ? "DECL E6AXIS " + p.name + "=" + e6axis(p)
                                    : "DECL E6POS " + p.name + "=" + e6pos(p));
     files.push_back({name + ".dat", dat_text(name, decls)});
-  }
-
-  const Step& steps_at(std::size_t i) const {
-    thread_local Step s;
-    const ProgramMove& m = program_.moves[i];
-    s.comments.clear();
-    const std::string c = sanitize_text(m.comment, kCommentForbidden, kCommentLength);
-    if (!c.empty()) s.comments.push_back(c);
-    s.type = m.type;
-    s.speed = m.speed;
-    s.zone_mm = i + 1 == program_.moves.size() ? 0.0 : m.zone_mm;
-    return s;
   }
 
   void header(std::string& out, bool with_comment) const {
@@ -291,6 +279,7 @@ class Writer {
   Chain chain_;
   IdentifierRules rules_;
   Pose tool_turn_ = Pose::Identity();
+  std::vector<Step> steps_;  // per move: comments, speed, zone (0 for the last move)
 };
 
 }  // namespace

@@ -48,6 +48,7 @@ TEST_CASE("exporters: names that clash after sanitising are made unique") {
 
 TEST_CASE("exporters: long programs split into parts and a main that calls them") {
   Program p = case_study_1_program();
+  p.name = "A_very_long_program_name_for_the_split_test_0123456789";
   const Program base = p;
   for (int k = 0; k < 60; ++k)
     for (std::size_t i = 1; i < base.moves.size(); ++i) p.moves.push_back(base.moves[i]);
@@ -68,7 +69,7 @@ TEST_CASE("exporters: long programs split into parts and a main that calls them"
         const std::size_t k = f.content.find("LINE_COUNT\t= ");
         REQUIRE(k != std::string::npos);
         CHECK(std::stoi(f.content.substr(k + 14)) <= 40);
-      } else if (f.name.find('_') != std::string::npos && (id != "kuka-krl" || f.name.ends_with(".src"))) {
+      } else if (&f != &files[0] && (id != "kuka-krl" || f.name.ends_with(".src"))) {  // files[0]: the main
         CHECK(lines <= 40);
       }
     }
@@ -102,6 +103,26 @@ TEST_CASE("exporters: tool and user frame, and the poses read back in the user f
       CHECK(pose_distance(parsed.user_frame * pt.pose, p.moves[&m - parsed.moves.data()].base_T_target).position_mm <
             (id == "fanuc-ls" ? 1e9 : 2e-3));
     }
+  }
+}
+
+TEST_CASE("exporters: circular moves carry their via point in every format") {
+  Program p = case_study_1_program();
+  ProgramMove& m = p.moves[3];
+  const JointVector via = 0.5 * (p.moves[2].joints + m.joints);
+  m.type = MoveType::circular;
+  m.via_joints = via;
+  m.base_T_via = forward_kinematics(p.chain, via);
+  m.via_name = "Via";
+  for (const std::string& id : exporter_ids()) {
+    CAPTURE(id);
+    lint::LintResult parsed;
+    export_linted(id, p, fixed_time(), &parsed);
+    REQUIRE(parsed.moves.size() == p.moves.size());
+    const lint::LintMove& c = parsed.moves[3];
+    CHECK(c.type == MoveType::circular);
+    REQUIRE(parsed.points.count(c.via) == 1);
+    CHECK(pose_distance(parsed.points.at(c.via).pose, *m.base_T_via).position_mm < 2e-3);
   }
 }
 
