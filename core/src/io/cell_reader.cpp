@@ -1,6 +1,7 @@
 // Reading YAML work cells (docs/work-cell-format.md): parse_work_cell, load_work_cell.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <set>
 #include <unordered_set>
 
@@ -27,6 +28,28 @@ struct ReadError {
 bool depends_on_chain(std::string_view key) {
   return key == "joints" || key == "home" || key == "max_speed" || key == "max_acceleration";
 }
+
+// The keys of a map node, looked up without yaml-cpp's allocating operator[].
+class MapView {
+ public:
+  explicit MapView(const YAML::Node& map) {
+    entries_.reserve(map.size());
+    for (const auto& kv : map) entries_.push_back({kv.first, kv.second});
+  }
+  /// The value of `key`, or nullptr.
+  const YAML::Node* find(std::string_view key) const {
+    for (const Entry& e : entries_)
+      if (e.key.IsScalar() && e.key.Scalar() == key) return &e.value;
+    return nullptr;
+  }
+  struct Entry {
+    YAML::Node key, value;
+  };
+  const std::vector<Entry>& entries() const { return entries_; }
+
+ private:
+  std::vector<Entry> entries_;
+};
 
 class CellReader {
  public:
@@ -82,14 +105,18 @@ class CellReader {
   }
   static std::string close_kept(std::string& kept) { return kept.empty() ? kept : kept + "}"; }
 
-  void check_unique_keys(const YAML::Node& map) const {
-    std::unordered_set<std::string> seen;
-    for (const auto& kv : map) {
-      if (!kv.first.IsScalar()) fail(kv.first, "keys must be plain names");
-      if (!seen.insert(kv.first.Scalar()).second)
-        fail(kv.first, "key '" + kv.first.Scalar() + "' appears twice");
+  // Keys are plain scalars and appear once (a map is small: a quadratic scan
+  // allocates nothing).
+  void check_unique_keys(const MapView& map) const {
+    const auto& e = map.entries();
+    for (std::size_t i = 0; i < e.size(); ++i) {
+      if (!e[i].key.IsScalar()) fail(e[i].key, "keys must be plain names");
+      for (std::size_t j = 0; j < i; ++j)
+        if (e[j].key.Scalar() == e[i].key.Scalar())
+          fail(e[i].key, "key '" + e[i].key.Scalar() + "' appears twice");
     }
   }
+  void check_unique_keys(const YAML::Node& map) const { check_unique_keys(MapView(map)); }
 
   std::string scalar(const YAML::Node& n, const std::string& what) const {
     if (!n.IsScalar()) fail(n, "'" + what + "' must be text");
@@ -115,17 +142,20 @@ class CellReader {
 
   void read_object(const YAML::Node& entry, NodeId parent, const std::string& parent_name, int depth) {
     if (!entry.IsMap()) fail(entry, "an object is a map with at least 'type' and 'name'");
-    check_unique_keys(entry);
-    const YAML::Node type_node = entry["type"];
+    const MapView fields(entry);
+    check_unique_keys(fields);
+    const YAML::Node* type_node = fields.find("type");
     if (!type_node) fail(entry, "object without 'type'");
-    const std::string type = scalar(type_node, "type");
+    const std::string type = scalar(*type_node, "type");
     std::string name;
-    if (const YAML::Node n = entry["name"]) name = scalar(n, "name");
+    if (const YAML::Node* n = fields.find("name")) name = scalar(*n, "name");
     if (name.empty()) fail(entry, "object of type '" + type + "' without a 'name'");
     const std::string what = "object '" + name + "'";
 
     int link = kObjectFrame;
-    if (const YAML::Node l = entry["link"]) {
+    const YAML::Node* link_node = fields.find("link");
+    if (link_node) {
+      const YAML::Node& l = *link_node;
       const auto v = l.IsScalar() ? io_detail::parse_integer(l.Scalar()) : std::nullopt;
       if (!v || *v < 0 || *v > kMaxJoints + 1) fail(l, what + ", field 'link': a link number 0.." + std::to_string(kMaxJoints + 1));
       link = static_cast<int>(*v);
@@ -137,47 +167,45 @@ class CellReader {
       return;
     }
     Expected<ObjectPtr> made = registry_.create_object(type);
-    if (!made) fail(type_node, what + ": " + made.error().message);
+    if (!made) fail(*type_node, what + ": " + made.error().message);
     ObjectPtr object = std::move(*made);
     const bool robot = as_robot(*object) != nullptr;
-    set_properties(*object, entry, what);
     std::optional<PoseValue> origin_as_read;
-    if (const YAML::Node o = entry["origin"]) {
-      PropertyValue v;
-      io_detail::ValueProblem ignored;
-      if (io_detail::read_property(*object->property("origin"), o, v, ignored)) origin_as_read = std::get<PoseValue>(v);
-    }
+    const std::vector<PropertyInfo> properties = object->properties();
+    set_properties(*object, properties, fields, what, origin_as_read);
 
     std::string kept;
-    for (const auto& kv : entry) {
-      const std::string key = kv.first.Scalar();
+    for (const MapView::Entry& e : fields.entries()) {
+      const std::string& key = e.key.Scalar();
       if (key == "type" || key == "name" || key == "link" || key == "children") continue;
       if (robot && key == "solver") continue;
-      if (object->property(key)) continue;
-      append_kept(kept, kv.first, kv.second);
+      if (std::any_of(properties.begin(), properties.end(), [&](const PropertyInfo& p) { return p.key == key; }))
+        continue;
+      append_kept(kept, e.key, e.value);
     }
 
     Expected<NodeId> id = cell_.scene.add(std::move(object), name, parent, link);
     if (!id) {
-      const YAML::Node where = entry["link"] && link != kObjectFrame ? entry["link"] : entry["name"];
+      const YAML::Node& where = link_node && link != kObjectFrame ? *link_node : *fields.find("name");
       fail(where, what + (parent == kRootNode ? "" : " (under '" + parent_name + "')") + ": " + id.error().message);
     }
     names_.insert(name);
     if (!kept.empty()) cell_.kept.nodes.emplace(*id, close_kept(kept));
     if (origin_as_read) cell_.kept.origins.emplace(*id, *origin_as_read);
     if (robot) {
-      if (const YAML::Node s = entry["solver"]) {
-        const std::string solver = scalar(s, "solver");
+      if (const YAML::Node* s = fields.find("solver")) {
+        const std::string solver = scalar(*s, "solver");
         if (!solver.empty()) cell_.solver_choice[name] = solver;
       }
     }
-    if (const YAML::Node children = entry["children"]) read_objects(children, *id, name, depth + 1);
+    if (const YAML::Node* children = fields.find("children")) read_objects(*children, *id, name, depth + 1);
   }
 
   // Sets every declared property the entry holds. Robots get their family's keys
   // (which define the chain) before the keys sized by the chain; any key that fails
   // is retried once the others are set, so declaration order never matters.
-  void set_properties(Object3D& object, const YAML::Node& entry, const std::string& what) {
+  void set_properties(Object3D& object, const std::vector<PropertyInfo>& properties, const MapView& fields,
+                      const std::string& what, std::optional<PoseValue>& origin_as_read) {
     struct Pending {
       std::string key;
       PropertyValue value;
@@ -186,14 +214,15 @@ class CellReader {
     };
     std::vector<Pending> todo, last;
     const bool robot = as_robot(object) != nullptr;
-    for (const PropertyInfo& info : object.properties()) {
-      const YAML::Node n = entry[info.key];
+    for (const PropertyInfo& info : properties) {
+      const YAML::Node* n = fields.find(info.key);
       if (!n || info.read_only) continue;
       PropertyValue value;
       io_detail::ValueProblem problem;
-      if (!io_detail::read_property(info, n, value, problem))
+      if (!io_detail::read_property(info, *n, value, problem))
         throw ReadError{at(problem.mark) + what + ", field '" + info.key + "': " + problem.message};
-      (robot && depends_on_chain(info.key) ? last : todo).push_back({info.key, std::move(value), n, {}});
+      if (info.key == "origin") origin_as_read = std::get<PoseValue>(value);
+      (robot && depends_on_chain(info.key) ? last : todo).push_back({info.key, std::move(value), *n, {}});
     }
     for (Pending& p : last) todo.push_back(std::move(p));
     while (!todo.empty()) {
