@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -23,8 +25,9 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
+// One folder per process: ctest runs the cases of this suite in parallel.
 fs::path work_dir() {
-  const fs::path dir = fs::path(UKMS_BINARY_DIR) / "test-convert-tmp";
+  const fs::path dir = fs::path(UKMS_BINARY_DIR) / "test-convert-tmp" / std::to_string(::getpid());
   fs::create_directories(dir);
   return dir;
 }

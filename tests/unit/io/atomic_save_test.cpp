@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include "registry_fixture.hpp"
 #include "ukms/io/atomic_file.hpp"
 #include "ukms/io/cell_file.hpp"
@@ -15,7 +17,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path fresh_dir(const char* name) {
-  const fs::path dir = fs::path(UKMS_BINARY_DIR) / "test-io-tmp" / name;
+  const fs::path dir = fs::path(UKMS_BINARY_DIR) / "test-io-tmp" / (std::to_string(::getpid()) + "-" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
