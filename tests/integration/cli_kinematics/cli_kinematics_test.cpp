@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 namespace fs = std::filesystem;
@@ -23,7 +24,9 @@ struct Run {
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 // Runs `ukms <args>` with only the build tree's plugins; stdout and stderr apart.
