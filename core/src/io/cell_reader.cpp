@@ -103,7 +103,18 @@ class CellReader {
     kept += ": ";
     io_detail::append_flow(kept, value);
   }
-  static std::string close_kept(std::string& kept) { return kept.empty() ? kept : kept + "}"; }
+  // The kept text must read back, or saving could not write it: refuse what this
+  // writer cannot reproduce rather than lose it later.
+  std::string close_kept(std::string& kept) const {
+    if (kept.empty()) return kept;
+    kept += "}";
+    try {
+      (void)YAML::Load(kept);
+    } catch (const YAML::Exception&) {
+      throw ReadError{std::string(source_) + ": a key this build does not know uses YAML it cannot keep: " + kept.substr(0, 80)};
+    }
+    return kept;
+  }
 
   // Keys are plain scalars and appear once (a map is small: a quadratic scan
   // allocates nothing).
@@ -240,7 +251,13 @@ class CellReader {
 
   void add_opaque(const YAML::Node& entry, const std::string& type, const std::string& name,
                   NodeId parent, int link) {
-    auto object = std::make_unique<OpaqueObject>(type, to_flow(entry));
+    std::string text = to_flow(entry);
+    try {
+      (void)YAML::Load(text);
+    } catch (const YAML::Exception&) {
+      fail(entry, "object '" + name + "' of type '" + type + "' (no plugin loaded) uses YAML this build cannot keep");
+    }
+    auto object = std::make_unique<OpaqueObject>(type, std::move(text));
     if (const YAML::Node o = entry["origin"]) {
       PropertyInfo origin{.key = "origin", .type = PropertyType::pose};
       PropertyValue v;

@@ -229,10 +229,26 @@ class CellWriter {
 
 }  // namespace
 
-std::string work_cell_to_yaml(const WorkCell& cell) { return CellWriter(cell).write(); }
+namespace {
+// Kept text is checked when it is loaded; a failure here is a bug, never a lost file.
+Expected<std::string> write_cell(const WorkCell& cell) {
+  try {
+    return CellWriter(cell).write();
+  } catch (const YAML::Exception& e) {
+    return Error{"internal error writing the cell: " + e.msg};
+  }
+}
+}  // namespace
+
+std::string work_cell_to_yaml(const WorkCell& cell) {
+  Expected<std::string> text = write_cell(cell);
+  return text ? std::move(*text) : "# ukms: " + text.error().message + "\n";
+}
 
 Status save_work_cell(const WorkCell& cell, const std::filesystem::path& path) {
-  return write_file_atomically(path, work_cell_to_yaml(cell));
+  Expected<std::string> text = write_cell(cell);
+  if (!text) return Error{"cannot save '" + path.string() + "': " + text.error().message};
+  return write_file_atomically(path, *text);
 }
 
 }  // namespace ukms

@@ -254,9 +254,11 @@ void write_property(std::string& out, const PropertyInfo& info, const PropertyVa
           if (c) out += ", ";
           out += col.key;
           out += ": ";
-          const auto index = static_cast<std::size_t>(row[c]);
-          if (!col.options.empty() && row[c] >= 0 && index < col.options.size())
-            append_text(out, col.options[index]);
+          // Enumeration cells hold an option index (validated on set); anything else is a number.
+          const bool option = !col.options.empty() && row[c] >= 0 &&
+                              row[c] < static_cast<double>(col.options.size());
+          if (option)
+            append_text(out, col.options[static_cast<std::size_t>(row[c])]);
           else
             out += format_number(row[c]);
         }

@@ -100,7 +100,13 @@ void append_flow(std::string& out, const YAML::Node& node) {
       } else if (tag == "!") {  // quoted in the file: a string, whatever it looks like
         append_quoted(out, s);
       } else {
-        out += "!<" + tag + "> ";
+        // Shorthand forms: yaml-cpp reads "!<...>" verbatim tags back only outside flow
+        // collections.
+        static constexpr std::string_view kCore = "tag:yaml.org,2002:";
+        if (tag.rfind(kCore, 0) == 0) out += "!!" + tag.substr(kCore.size());
+        else if (tag.front() == '!' && tag.find_first_of(",[]{} ") == std::string::npos) out += tag;
+        else out += "!<" + tag + ">";
+        out += ' ';
         append_quoted(out, s);
       }
       return;
