@@ -173,6 +173,8 @@ class WldImporter {
     while (in >> word) {
       const auto d = io_detail::parse_number(word);
       if (!d) throw WldError{at(f) + b.type + ", field '" + f.key + "': '" + word + "' is not a number"};
+      if (std::abs(*d) > 1e15)  // the limit of the YAML reader: a converted cell must load
+        throw WldError{at(f) + b.type + ", field '" + f.key + "': " + word + " is out of range (magnitude above 1e15)"};
       v.push_back(*d);
     }
     if (v.size() < min_count || v.size() > max_count)
