@@ -26,14 +26,14 @@ std::span<const Command> commands() {
         {"--robot", 1, false}, {"--projection", 1, false}, {"--link-frames", 0, false},
         {"--no-grid", 0, false}},
        &run_render},
+      {"path", "solve and simulate a path: chosen solution per target, findings, cycle time",
+       "ukms path CELL [--path NAME] [--json] [--trajectory DT]", {{"--path", 1, false}, {"--trajectory", 1, false}},
+       &run_path},
       {"export", "write a path as a robot program (FANUC .LS, ABB RAPID, KUKA KRL, URScript)",
        "ukms export CELL --format ID [--path NAME] -o DIR [--cartesian] [--set KEY=VALUE]... [--timestamp T]",
        {{"--format", 1, false}, {"--path", 1, false}, {"-o", 1, false}, {"--cartesian", 0, false},
         {"--set", 1, true}, {"--timestamp", 1, false}},
        &run_export},
-      {"path", "solve and simulate a path: chosen solution per target, findings, cycle time",
-       "ukms path CELL [--path NAME] [--json] [--trajectory DT]", {{"--path", 1, false}, {"--trajectory", 1, false}},
-       &run_path},
   };
   return kCommands;
 }

@@ -19,11 +19,11 @@ std::span<const Command> commands();
 
 // One function per command, each in cmd_<name>.cpp.
 int run_plugins(Context&);
-int run_path(Context&);
 int run_fk(Context&);
 int run_ik(Context&);
 int run_convert(Context&);
-int run_render(Context&);
 int run_export(Context&);
+int run_path(Context&);
+int run_render(Context&);
 
 }  // namespace ukms::cli
