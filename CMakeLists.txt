@@ -27,10 +27,12 @@ set(CMAKE_BUILD_RPATH ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
-                    -Wcast-align -Woverloaded-virtual -Wnull-dereference
+                    -Wcast-align -Woverloaded-virtual
                     # Designated initializers leave the other fields at their defaults on purpose.
                     -Wno-missing-field-initializers
                     # GCC 12 false positive in std::string's operator+ (GCC PR 105329).
+                    # (-Wnull-dereference is left out: at -O2/-O3 GCC 12 reports it inside
+                    # libstdc++'s string and filesystem code, which -Werror cannot live with.)
                     -Wno-restrict)
 if(UKMS_WERROR)
   add_compile_options(-Werror)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "ukms/kinematics/forward.hpp"
 
@@ -169,14 +170,36 @@ IkResult IkSolver::solve(const Chain& chain, const Pose& base_T_tool, const IkOp
   if (options.within_limits_only)
     std::erase_if(checked, [](const IkSolution& s) { return (s.flags & kOutsideLimits) != 0; });
 
-  if (reference && (options.sort_by_seed_distance || options.mode == IkOptions::Mode::nearest)) {
-    std::stable_sort(checked.begin(), checked.end(), [&](const IkSolution& a, const IkSolution& b) {
-      return joint_distance(a.joints, *reference, options.joint_weights) <
-             joint_distance(b.joints, *reference, options.joint_weights);
-    });
-  }
-  if (options.mode == IkOptions::Mode::nearest && checked.size() > 1) {
-    // Nearest within limits if there is one.
+  if (reference && options.mode == IkOptions::Mode::nearest && checked.size() > 1) {
+    // One pass, each distance computed once: path tracking calls this every step.
+    // Nearest within limits if there is one, else nearest overall.
+    std::size_t best = 0;
+    double best_distance = std::numeric_limits<double>::infinity();
+    bool best_in_limits = false;
+    for (std::size_t i = 0; i < checked.size(); ++i) {
+      const bool in_limits = (checked[i].flags & kOutsideLimits) == 0;
+      const double d = joint_distance(checked[i].joints, *reference, options.joint_weights);
+      if ((in_limits && !best_in_limits) || (in_limits == best_in_limits && d < best_distance)) {
+        best = i;
+        best_distance = d;
+        best_in_limits = in_limits;
+      }
+    }
+    IkSolution keep = std::move(checked[best]);
+    checked.clear();
+    checked.push_back(std::move(keep));
+  } else if (reference && options.sort_by_seed_distance) {
+    std::vector<std::pair<double, std::size_t>> order(checked.size());
+    for (std::size_t i = 0; i < checked.size(); ++i)
+      order[i] = {joint_distance(checked[i].joints, *reference, options.joint_weights), i};
+    std::stable_sort(order.begin(), order.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<IkSolution> sorted;
+    sorted.reserve(checked.size());
+    for (const auto& [distance, i] : order) sorted.push_back(std::move(checked[i]));
+    checked = std::move(sorted);
+  } else if (options.mode == IkOptions::Mode::nearest && checked.size() > 1) {
+    // No seed: the first solution within limits.
     auto it = std::find_if(checked.begin(), checked.end(),
                            [](const IkSolution& s) { return (s.flags & kOutsideLimits) == 0; });
     IkSolution keep = std::move(it == checked.end() ? checked.front() : *it);
