@@ -81,6 +81,9 @@ Expected<Args> parse_args(const std::vector<std::string>& argv, const std::vecto
       if (taken == 0) return Error{"option '" + name + "' needs values"};
       continue;
     }
+    if (spec->value_optional &&
+        (i + 1 >= argv.size() || (argv[i + 1].rfind("-", 0) == 0 && !looks_like_number(argv[i + 1]))))
+      continue;  // present, no value
     for (int k = 0; k < spec->values; ++k) {
       if (i + 1 >= argv.size())
         return Error{"option '" + name + "' needs " + std::to_string(spec->values) +

@@ -30,6 +30,8 @@ class Args {
   std::vector<std::string> flags;                            // "--json", "--help"
 
   bool flag(std::string_view name) const;
+  /// True when the option was given, with or without a value.
+  bool has(std::string_view name) const { return values(name) != nullptr; }
   const std::vector<std::string>* values(std::string_view name) const;
   std::optional<std::string> value(std::string_view name) const;  // last value
 };
@@ -40,6 +42,9 @@ struct OptionSpec {
   std::string name;
   int values = 1;
   bool repeatable = false;
+  /// A one-value option that may also stand alone (e.g. a bare `--format` lists
+  /// the choices): then it is present with no value.
+  bool value_optional = false;
 };
 
 struct Context {

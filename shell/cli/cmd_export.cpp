@@ -26,6 +26,10 @@ void list_formats(Context& ctx, std::ostream& out) {
 int run_export(Context& ctx) {
   if (int rc = ctx.load_plugins(); rc != kExitOk) return rc;
   const auto format = ctx.args.value("--format");
+  if (ctx.args.has("--format") && !format) {  // a bare --format: what can be exported
+    list_formats(ctx, *ctx.out);
+    return kExitOk;
+  }
   const Exporter* exporter = format ? ctx.registry->exporter(*format) : nullptr;
   if (!exporter) {
     if (format) *ctx.err << ctx.program << ": unknown format '" << *format << "'\n";

@@ -31,7 +31,7 @@ std::span<const Command> commands() {
        &run_path},
       {"export", "write a path as a robot program (FANUC .LS, ABB RAPID, KUKA KRL, URScript)",
        "ukms export CELL --format ID [--path NAME] -o DIR [--cartesian] [--set KEY=VALUE]... [--timestamp T]",
-       {{"--format", 1, false}, {"--path", 1, false}, {"-o", 1, false}, {"--cartesian", 0, false},
+       {{"--format", 1, false, true}, {"--path", 1, false}, {"-o", 1, false}, {"--cartesian", 0, false},
         {"--set", 1, true}, {"--timestamp", 1, false}},
        &run_export},
   };

@@ -98,6 +98,13 @@ TEST_CASE("ukms export: an unknown format lists the formats; bad input exits non
   const Run list = run(cell("case_study_1.yaml") + " --format nope -o " + scratch("nope").string());
   CHECK(list.code == 1);
   for (const char* format : kFormats) CHECK(list.output.find(std::string("  ") + format) != std::string::npos);
+  // A bare --format lists them on stdout and succeeds, also in front of another option.
+  for (const std::string& args : {std::string("--format"), std::string("--format -o ") + scratch("bare").string()}) {
+    const Run bare = run(cell("case_study_1.yaml") + " " + args);
+    CHECK(bare.code == 0);
+    for (const char* format : kFormats) CHECK(bare.output.find(std::string("  ") + format) != std::string::npos);
+  }
+  CHECK_FALSE(fs::exists(scratch("bare")));
   const Run missing = run("/nonexistent/cell.yaml --format fanuc-ls -o " + scratch("missing").string());
   CHECK(missing.code == 2);
   const Run bad_path = run(cell("case_study_1.yaml") + " --format fanuc-ls --path nope -o " + scratch("bad").string());
