@@ -1,8 +1,9 @@
 // The GPF solver's speed: ns per eight-solution solve on random reachable poses,
 // for the raw solver call (model built once) and through IkSolver::solve (the plugin,
 // with and without verification). Instructions per solve: run under callgrind, e.g.
-//   valgrind --tool=callgrind --toggle-collect='ukms::gpf::solve*' \
-//     bench-gpf --benchmark_filter=raw/irb6400 --benchmark_min_time=0.01
+//   valgrind --tool=callgrind --toggle-collect='ukms::gpf::solve*'
+//            bench-gpf --benchmark_filter=raw/irb6400 --benchmark_min_time=0.01
+// (one command line)
 // and divide Ir by the calls of ukms::gpf::solve (callgrind_annotate --inclusive=yes).
 #include <benchmark/benchmark.h>
 
