@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "ukms/io/cell_file.hpp"
+#include "built_plugins.hpp"
 #include "ukms/plugin/registry.hpp"
 #include "ukms/scene/target_point.hpp"
 
@@ -13,17 +14,6 @@ using namespace ukms;
 
 namespace {
 
-const Registry& plugins() {
-  static Registry* registry = [] {
-    auto* r = new Registry();
-    PluginSearch search;
-    search.directories = {UKMS_PLUGIN_DIR};
-    search.default_locations = false;
-    r->discover(search);
-    return r;
-  }();
-  return *registry;
-}
 
 double number(const Object3D& o, const char* key) { return std::get<double>(*o.get(key)); }
 
@@ -69,14 +59,14 @@ void check_on_top_edge(const WorkCell& cell) {
 
 TEST_CASE("legacy case study one: the six cube-edge targets lie on the cube's top edge (world)") {
   std::vector<std::string> warnings;
-  auto cell = import_legacy_wld(std::string(UKMS_SOURCE_DIR) + "/examples/legacy/case_study_1.wld", plugins(), &warnings);
+  auto cell = import_legacy_wld(std::string(UKMS_SOURCE_DIR) + "/examples/legacy/case_study_1.wld", test::built_plugins(), &warnings);
   REQUIRE_MESSAGE(cell.has_value(), (cell ? "" : cell.error().message));
   for (const auto& w : warnings) MESSAGE(w);
   check_on_top_edge(*cell);
 }
 
 TEST_CASE("examples/case_study_1.yaml: the six cube-edge targets lie on the cube's top edge (world)") {
-  auto cell = load_work_cell(std::string(UKMS_SOURCE_DIR) + "/examples/case_study_1.yaml", plugins());
+  auto cell = load_work_cell(std::string(UKMS_SOURCE_DIR) + "/examples/case_study_1.yaml", test::built_plugins());
   REQUIRE_MESSAGE(cell.has_value(), (cell ? "" : cell.error().message));
   check_on_top_edge(*cell);
 }

@@ -6,6 +6,7 @@
 #include "test_chains.hpp"
 #include "ukms/io/cell_file.hpp"
 #include "ukms/kinematics/forward.hpp"
+#include "built_plugins.hpp"
 #include "ukms/plugin/registry.hpp"
 #include "ukms/scene/robot.hpp"
 
@@ -13,20 +14,9 @@ using namespace ukms;
 
 namespace {
 
-const Registry& plugins() {
-  static Registry* registry = [] {
-    auto* r = new Registry();
-    PluginSearch search;
-    search.directories = {UKMS_PLUGIN_DIR};
-    search.default_locations = false;
-    r->discover(search);
-    return r;
-  }();
-  return *registry;
-}
 
 ObjectPtr gpf_robot() {
-  auto made = plugins().create_object("robot.gpf");
+  auto made = test::built_plugins().create_object("robot.gpf");
   REQUIRE_MESSAGE(made.has_value(), "robot.gpf is not provided by the built plugins");
   return std::move(*made);
 }
@@ -102,7 +92,7 @@ TEST_CASE("a bad selection code is refused with the pair named, nothing changes"
 }
 
 TEST_CASE("every catalogue code gives a chain the GPF solver serves") {
-  const IkSolver* gpf = plugins().solver("gpf");
+  const IkSolver* gpf = test::built_plugins().solver("gpf");
   if (!gpf) {
     MESSAGE("the gpf solver plugin is not built; skipping");
     return;
@@ -144,14 +134,14 @@ objects:
     home: [0, -90, 180, 0, 0, 0]
     joints: [0, -90, 180, 0, 0, 0]
 )";
-  auto cell = parse_work_cell(yaml, "gpf.yaml", plugins());
+  auto cell = parse_work_cell(yaml, "gpf.yaml", test::built_plugins());
   REQUIRE_MESSAGE(cell.has_value(), (cell ? "" : cell.error().message));
   const Robot& r = *as_robot(cell->scene.object(*cell->robot_node()));
   check_same_chain(r.chain(), test::arcmate120il());
   const std::string saved = work_cell_to_yaml(*cell);
   CHECK(saved.find("selection: \"12213442516272\"") != std::string::npos);
   CHECK(saved.find("dh:") == std::string::npos);  // generated, not stored
-  auto again = parse_work_cell(saved, "saved.yaml", plugins());
+  auto again = parse_work_cell(saved, "saved.yaml", test::built_plugins());
   REQUIRE(again.has_value());
   CHECK(work_cell_to_yaml(*again) == saved);
 }

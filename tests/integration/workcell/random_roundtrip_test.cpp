@@ -10,6 +10,7 @@
 
 #include "ukms/io/cell_file.hpp"
 #include "ukms/io/opaque_object.hpp"
+#include "built_plugins.hpp"
 #include "ukms/plugin/registry.hpp"
 #include "ukms/scene/robot.hpp"
 
@@ -17,17 +18,6 @@ using namespace ukms;
 
 namespace {
 
-const Registry& plugins() {
-  static Registry* registry = [] {
-    auto* r = new Registry();
-    PluginSearch search;
-    search.directories = {UKMS_PLUGIN_DIR};
-    search.default_locations = false;
-    r->discover(search);
-    return r;
-  }();
-  return *registry;
-}
 
 class CellGenerator {
  public:
@@ -247,11 +237,11 @@ TEST_CASE("1,000 random cells: save, load, save gives identical YAML") {
     const std::string text = generate.cell();
     CAPTURE(i);
     CAPTURE(text);
-    auto cell = parse_work_cell(text, "random.yaml", plugins());
+    auto cell = parse_work_cell(text, "random.yaml", test::built_plugins());
     REQUIRE_MESSAGE(cell.has_value(), (cell ? "" : cell.error().message));
     const std::string first = work_cell_to_yaml(*cell);
     CAPTURE(first);
-    auto loaded = parse_work_cell(first, "saved.yaml", plugins());
+    auto loaded = parse_work_cell(first, "saved.yaml", test::built_plugins());
     REQUIRE_MESSAGE(loaded.has_value(), (loaded ? "" : loaded.error().message));
     const std::string second = work_cell_to_yaml(*loaded);
     REQUIRE(second == first);

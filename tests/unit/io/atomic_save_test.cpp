@@ -7,7 +7,7 @@
 
 #include <unistd.h>
 
-#include "registry_fixture.hpp"
+#include "built_plugins.hpp"
 #include "ukms/io/atomic_file.hpp"
 #include "ukms/io/cell_file.hpp"
 

@@ -2,7 +2,7 @@
 // DESIGN.md section 6, round trips, placeholders and kept keys.
 #include <doctest/doctest.h>
 
-#include "registry_fixture.hpp"
+#include "built_plugins.hpp"
 #include "test_chains.hpp"
 #include "ukms/io/cell_file.hpp"
 #include "ukms/io/opaque_object.hpp"

@@ -1,7 +1,7 @@
 // The legacy .wld format (thesis Appendix 2): parsing, import, placeholders, errors.
 #include <doctest/doctest.h>
 
-#include "registry_fixture.hpp"
+#include "built_plugins.hpp"
 #include "test_chains.hpp"
 #include "ukms/io/atomic_file.hpp"
 #include "ukms/io/cell_file.hpp"

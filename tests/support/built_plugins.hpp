@@ -1,5 +1,5 @@
 #pragma once
-// The registry the io tests load cells with: every plugin built in this tree.
+// A registry holding every plugin built in this tree, for tests that load cells.
 
 #include <doctest/doctest.h>
 
