@@ -9,8 +9,7 @@ namespace ukms {
 namespace {
 
 // Property values are in file units: deg (revolute) and mm (prismatic).
-std::vector<double> to_file_units(const Chain& chain, const JointVector& q, bool per_second = false) {
-  (void)per_second;
+std::vector<double> to_file_units(const Chain& chain, const JointVector& q) {
   std::vector<double> out(static_cast<std::size_t>(q.size()));
   for (int i = 0; i < q.size(); ++i)
     out[static_cast<std::size_t>(i)] =
