@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include "scratch_dir.hpp"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -30,9 +32,8 @@ std::string slurp(const fs::path& p) {
 }
 
 // Runs `ukms <args>` with only the build tree's plugins; stdout and stderr apart.
-Run ukms(const std::string& args) {
-  const fs::path dir = fs::path(UKMS_BINARY_DIR) / "test-output" / "cli_kinematics";
-  fs::create_directories(dir);
+Run run_ukms(const std::string& args) {
+  const fs::path dir = ukms::test::scratch_dir("cli_kinematics");
   const std::string cmd = std::string(UKMS_CLI) + " " + args + " --no-default-plugins --plugin-path " +
                           UKMS_PLUGIN_DIR + " > " + (dir / "out.txt").string() + " 2> " + (dir / "err.txt").string();
   const int status = std::system(cmd.c_str());
@@ -52,7 +53,7 @@ double angle_diff_deg(double a, double b) { return std::abs(std::remainder(a - b
 }  // namespace
 
 TEST_CASE("ik --json: Table 5.3 in the thesis' order with labels, as DESIGN.md section 5 shapes it") {
-  const Run r = ukms("ik " + kCaseOne + " --pose 1399.5 -650.25 875.5 -135 0 90 --json");
+  const Run r = run_ukms("ik " + kCaseOne + " --pose 1399.5 -650.25 875.5 -135 0 90 --json");
   CAPTURE(r.err);
   REQUIRE(r.code == 0);
   const json j = r.parsed();
@@ -78,7 +79,7 @@ TEST_CASE("ik --json: Table 5.3 in the thesis' order with labels, as DESIGN.md s
 }
 
 TEST_CASE("ik at home: the wrist-singular pair is flagged and sol. 8 is the flipped twin (Table 5.9, errata)") {
-  const Run r = ukms("ik " + kCaseOne + " --pose 1688 0 2075 0 90 0 --json");
+  const Run r = run_ukms("ik " + kCaseOne + " --pose 1688 0 2075 0 90 0 --json");
   REQUIRE(r.code == 0);
   const json j = r.parsed();
   REQUIRE(j["solutions"].size() == 8);
@@ -90,7 +91,7 @@ TEST_CASE("ik at home: the wrist-singular pair is flagged and sol. 8 is the flip
 }
 
 TEST_CASE("fk --json: eq. 5.1 in the base frame, the 90 deg base rotation in the world") {
-  const Run r = ukms("fk " + kCaseOne + " --joints 0 90 0 0 0 0 --json");
+  const Run r = run_ukms("fk " + kCaseOne + " --joints 0 90 0 0 0 0 --json");
   CAPTURE(r.err);
   REQUIRE(r.code == 0);
   const json j = r.parsed();
@@ -108,14 +109,14 @@ TEST_CASE("fk --json: eq. 5.1 in the base frame, the 90 deg base rotation in the
 
 TEST_CASE("fk then ik on a robot-only YAML, in another convention and in controller values") {
   // Controller zero is the thesis' home of case study two (joint map J2 = q2 + 90, J3 = q3 - 180).
-  const Run fk = ukms("fk " + kArcMate + " --joints 10 20 -30 40 50 60 --controller --convention kuka-abc --json");
+  const Run fk = run_ukms("fk " + kArcMate + " --joints 10 20 -30 40 50 60 --controller --convention kuka-abc --json");
   CAPTURE(fk.err);
   REQUIRE(fk.code == 0);
   const json f = fk.parsed();
   CHECK(f["convention"] == "kuka-abc");
   std::string pose;
   for (const json& v : f["pose"]) pose += " " + std::to_string(v.get<double>());
-  const Run ik = ukms("ik " + kArcMate + " --pose" + pose + " --convention kuka-abc --controller --json");
+  const Run ik = run_ukms("ik " + kArcMate + " --pose" + pose + " --convention kuka-abc --controller --json");
   CAPTURE(ik.err);
   REQUIRE(ik.code == 0);
   const double expected[6] = {10, 20, -30, 40, 50, 60};
@@ -128,15 +129,15 @@ TEST_CASE("fk then ik on a robot-only YAML, in another convention and in control
   }
   CHECK(found);
   // The home in controller values is all zeros.
-  const Run home = ukms("fk " + kArcMate + " --joints 0 -90 180 0 0 0 --json");
-  const Run home_c = ukms("fk " + kArcMate + " --joints 0 0 0 0 0 0 --controller --json");
+  const Run home = run_ukms("fk " + kArcMate + " --joints 0 -90 180 0 0 0 --json");
+  const Run home_c = run_ukms("fk " + kArcMate + " --joints 0 0 0 0 0 0 --controller --json");
   CHECK(home.parsed()["base_T_tool"] == home_c.parsed()["base_T_tool"]);
 }
 
 TEST_CASE("ik options: --nearest with --seed, --sort, --within-limits, --all-turns") {
   const std::string pose = " --pose 1399.5 -650.25 875.5 -135 0 90 --json";
   {
-    const Run r = ukms("ik " + kCaseOne + pose + " --nearest --seed 150 49 -156 38 -97 57");
+    const Run r = run_ukms("ik " + kCaseOne + pose + " --nearest --seed 150 49 -156 38 -97 57");
     REQUIRE(r.code == 0);
     const json j = r.parsed();
     REQUIRE(j["solutions"].size() == 1);
@@ -144,7 +145,7 @@ TEST_CASE("ik options: --nearest with --seed, --sort, --within-limits, --all-tur
     CHECK(angle_diff_deg(j["solutions"][0]["joints"][2].get<double>(), -156.431) <= 0.01);
   }
   {
-    const Run r = ukms("ik " + kCaseOne + pose + " --sort --seed -29 111 24 40 75 -140");
+    const Run r = run_ukms("ik " + kCaseOne + pose + " --sort --seed -29 111 24 40 75 -140");
     REQUIRE(r.code == 0);
     const json j = r.parsed();
     REQUIRE(j["solutions"].size() == 8);
@@ -152,7 +153,7 @@ TEST_CASE("ik options: --nearest with --seed, --sort, --within-limits, --all-tur
     CHECK(angle_diff_deg(j["solutions"][0]["joints"][5].get<double>(), -140.743) <= 0.01);
   }
   {
-    const Run r = ukms("ik " + kCaseOne + pose + " --within-limits");
+    const Run r = run_ukms("ik " + kCaseOne + pose + " --within-limits");
     REQUIRE(r.code == 0);
     CHECK(r.parsed()["solutions"].size() == 8);  // all within +-180
   }
@@ -183,7 +184,7 @@ TEST_CASE("exit codes and messages") {
   };
   for (const Case& c : cases) {
     CAPTURE(c.name);
-    const Run r = ukms(c.args);
+    const Run r = run_ukms(c.args);
     CAPTURE(r.err);
     CHECK(r.code == c.code);
     CHECK(r.err.find(c.message) != std::string::npos);
@@ -191,7 +192,7 @@ TEST_CASE("exit codes and messages") {
 }
 
 TEST_CASE("ik --json on an unreachable target: status, message with the distance, no solutions") {
-  const Run r = ukms("ik " + kCaseOne + " --pose 3000 0 1100 0 0 0 --json");
+  const Run r = run_ukms("ik " + kCaseOne + " --pose 3000 0 1100 0 0 0 --json");
   CHECK(r.code == 3);
   const json j = r.parsed();
   CHECK(j["status"] == "unreachable");
@@ -200,14 +201,14 @@ TEST_CASE("ik --json on an unreachable target: status, message with the distance
 }
 
 TEST_CASE("two robots: --robot picks one; world poses differ by the robot's placement") {
-  const Run left = ukms("fk " + kTwoRobots + " --robot left --joints 0 90 0 0 0 0 --json");
-  const Run right = ukms("fk " + kTwoRobots + " --robot right --joints 0 90 0 0 0 0 --json");
+  const Run left = run_ukms("fk " + kTwoRobots + " --robot left --joints 0 90 0 0 0 0 --json");
+  const Run right = run_ukms("fk " + kTwoRobots + " --robot right --joints 0 90 0 0 0 0 --json");
   REQUIRE(left.code == 0);
   REQUIRE(right.code == 0);
   CHECK(left.parsed()["pose"] == right.parsed()["pose"]);
   CHECK(std::abs(right.parsed()["world_T_tool"][0][3].get<double>() - (3000 - 1688)) < 1e-9);
   // ik --world takes the pose in the world frame.
-  const Run ik = ukms("ik " + kTwoRobots + " --robot right --world --pose 1312 0 2075 180 -90 0 --json");
+  const Run ik = run_ukms("ik " + kTwoRobots + " --robot right --world --pose 1312 0 2075 180 -90 0 --json");
   REQUIRE(ik.code == 0);
   CHECK(ik.parsed()["solutions"].size() == 8);
 }

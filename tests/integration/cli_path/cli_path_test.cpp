@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include "scratch_dir.hpp"
+
 namespace {
 
 struct Run {
@@ -17,7 +19,7 @@ struct Run {
 };
 
 // Runs ukms with the build's plugins only; stdout captured, stderr dropped.
-Run ukms(const std::string& args) {
+Run run_ukms(const std::string& args) {
   const std::string cmd = std::string(UKMS_CLI) + " path " + args + " --no-default-plugins --plugin-path " +
                           UKMS_PLUGIN_DIR + " 2>/dev/null";
   Run r;
@@ -43,7 +45,7 @@ std::string read(const std::string& path) {
 }  // namespace
 
 TEST_CASE("ukms path: a table per target, the findings and the cycle time") {
-  const Run r = ukms(kCell);
+  const Run r = run_ukms(kCell);
   CHECK(r.code == 0);
   CHECK(r.out.find("path 'cube edge'") != std::string::npos);
   for (const char* target : {"P1", "P2", "P3", "P4", "P5", "P6", "Home"}) CHECK(r.out.find(target) != std::string::npos);
@@ -54,7 +56,7 @@ TEST_CASE("ukms path: a table per target, the findings and the cycle time") {
 }
 
 TEST_CASE("ukms path --json: the same data, and the trajectory when asked") {
-  const Run r = ukms(kCell + " --path 'cube edge' --json --trajectory 0.01");
+  const Run r = run_ukms(kCell + " --path 'cube edge' --json --trajectory 0.01");
   REQUIRE(r.code == 0);
   const auto j = nlohmann::json::parse(r.out);
   REQUIRE(j["paths"].size() == 1);
@@ -79,7 +81,7 @@ TEST_CASE("ukms path --json: the same data, and the trajectory when asked") {
   for (int i = 0; i < 6; ++i)
     CHECK(double(samples.back()["joints"][i]) == doctest::Approx(double(p["targets"][6]["joints"][i])));
   // Without --trajectory there is none.
-  const auto k = nlohmann::json::parse(ukms(kCell + " --json").out);
+  const auto k = nlohmann::json::parse(run_ukms(kCell + " --json").out);
   CHECK_FALSE(k["paths"][0].contains("trajectory"));
 }
 
@@ -88,9 +90,9 @@ TEST_CASE("ukms path: exit 3 when a target is unreachable, with the finding") {
   const std::string p3 = "xyz: [1399.5, -250.25, 875.5]";
   REQUIRE(text.find(p3) != std::string::npos);
   text.replace(text.find(p3), p3.size(), "xyz: [4399.5, -250.25, 875.5]");
-  const auto file = std::filesystem::temp_directory_path() / "ukms_cli_path_unreachable.yaml";
+  const auto file = ukms::test::scratch_dir("cli_path") / "unreachable.yaml";
   std::ofstream(file) << text;
-  const Run r = ukms(file.string() + " --json");
+  const Run r = run_ukms(file.string() + " --json");
   CHECK(r.code == 3);
   const auto j = nlohmann::json::parse(r.out);
   const auto& p = j["paths"][0];
@@ -100,14 +102,14 @@ TEST_CASE("ukms path: exit 3 when a target is unreachable, with the finding") {
   for (const auto& f : p["findings"])
     if (f["kind"] == "unreachable" && f["move"] == 3 && f["severity"] == "error") found = true;
   CHECK(found);
-  CHECK(ukms(file.string()).out.find("unreachable") != std::string::npos);
+  CHECK(run_ukms(file.string()).out.find("unreachable") != std::string::npos);
   std::filesystem::remove(file);
 }
 
 TEST_CASE("ukms path: usage and input errors") {
-  CHECK(ukms("").code == 1);
-  CHECK(ukms(kCell + " --trajectory -1").code == 1);
-  CHECK(ukms(kCell + " --trajectory abc").code == 1);
-  CHECK(ukms("/nonexistent/cell.yaml").code == 2);
-  CHECK(ukms(kCell + " --path nope").code == 2);
+  CHECK(run_ukms("").code == 1);
+  CHECK(run_ukms(kCell + " --trajectory -1").code == 1);
+  CHECK(run_ukms(kCell + " --trajectory abc").code == 1);
+  CHECK(run_ukms("/nonexistent/cell.yaml").code == 2);
+  CHECK(run_ukms(kCell + " --path nope").code == 2);
 }

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "scratch_dir.hpp"
 #include "render/image.hpp"
 #include "render/offscreen_render.hpp"
 #include "render/geometry_cache.hpp"
@@ -20,9 +21,7 @@ using namespace ukms;
 namespace {
 
 fs::path out_dir() {
-  fs::path d = fs::path(UKMS_BINARY_DIR) / "test-output" / "render";
-  fs::create_directories(d);
-  return d;
+  return ukms::test::scratch_dir("render");
 }
 
 int run(const std::string& args) {
