@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ukms/math/fast_atan2.hpp"
 #include "ukms/solve/ik_result.hpp"
 
 namespace ukms::gpf {
@@ -77,7 +78,7 @@ struct WristAngles {
 double completing_theta6(const GpfModel& m, const Matrix3& M, double t4, double t5) {
   const Matrix3 r3_5 = rot_z(t4) * rx_quarter(m.k4) * rot_z(t5) * rx_quarter(m.k5);
   const Matrix3 n = r3_5.transpose() * M;
-  return std::atan2(n(1, 0), n(0, 0));
+  return fast_atan2(n(1, 0), n(0, 0));
 }
 
 // The two wrist solutions of one arm solution: out[0] has W = +1, out[1] W = -1.
@@ -107,9 +108,9 @@ std::uint32_t solve_wrist(const GpfModel& m, const Matrix3& base_R_wrist, double
     // sign(s5) of the W = +1 member.
     const double sigma = std::abs(m31) > kSignEpsilon * s5_abs ? (m.k4 * m.k6 * (m31 > 0 ? 1 : -1))
                                                                : -m.k4 * (m32 > 0 ? 1 : -1);
-    const double t5 = std::atan2(sigma * s5_abs, c5);
-    const double t4 = std::atan2(sigma * m.k5 * m23, sigma * m.k5 * m13);
-    const double t6 = s5_abs >= kWristCoupled ? std::atan2(-sigma * m.k4 * m32, sigma * m.k4 * m31)
+    const double t5 = fast_atan2(sigma * s5_abs, c5);
+    const double t4 = fast_atan2(sigma * m.k5 * m23, sigma * m.k5 * m13);
+    const double t6 = s5_abs >= kWristCoupled ? fast_atan2(-sigma * m.k4 * m32, sigma * m.k4 * m31)
                                               : completing_theta6(m, full_m(), t4, t5);
     out[0] = {t4, t5, t6};
     out[1] = {flip(t4), -t5, flip(t6)};
@@ -174,7 +175,7 @@ void solve(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& seed, doub
       const double mm = (a == 0 ? 1.0 : -1.0) * m.k1 * r, nn = -m.k1 * D;
       c1[a] = (wc.x() * mm + wc.y() * nn) * inv;
       s1[a] = (wc.y() * mm - wc.x() * nn) * inv;
-      t1[a] = std::atan2(s1[a], c1[a]);
+      t1[a] = fast_atan2(s1[a], c1[a]);
     }
     if (branches == 1) {
       t1[1] = flip(t1[0]);
@@ -204,9 +205,9 @@ void solve(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& seed, doub
     const double kappa = std::clamp((rho2 - m.a2 * m.a2 - L2) / (2.0 * m.a2), -L, L);
     const double w = std::sqrt(std::max(0.0, L2 - kappa * kappa));
     const double P = m.a2 + kappa;
-    const double gamma = std::atan2(w, kappa);  // theta3 = phi +- gamma
-    const double psi = std::atan2(Y, X);
-    const double beta = std::atan2(w, P);       // atan2(K2 v, P) = +-beta
+    const double gamma = fast_atan2(w, kappa);  // theta3 = phi +- gamma
+    const double psi = fast_atan2(Y, X);
+    const double beta = fast_atan2(w, P);       // atan2(K2 v, P) = +-beta
     std::uint32_t arm_flags = shoulder_flag | (w < kSingularFlag * L ? kElbowSingular : 0u);
 
     for (int e = 0; e < 2; ++e) {
