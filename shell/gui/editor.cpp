@@ -225,6 +225,7 @@ void Editor::build_ui(double dt) {
   if (show_paths_) path_window();
   if (show_plugins_) plugins_window();
   if (show_gpf_wizard_) gpf_wizard();
+  else gpf_dh_shown_.clear();
   file_dialog();
   unsaved_prompt();
 

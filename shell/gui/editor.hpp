@@ -49,6 +49,7 @@ struct SimulationState {
   double time_s = 0.0;
   double speed = 1.0;         ///< playback rate
   std::optional<JointVector> joints_before;  ///< robot joints to restore on Stop
+  float shown_progress = 0.0f;  ///< the progress bar's fraction as last drawn
 };
 
 class Editor {
@@ -76,6 +77,13 @@ class Editor {
   render::Camera& camera() { return camera_; }
   const PendantState& pendant() const { return pendant_; }
   const SimulationState& simulation() const { return simulation_; }
+  /// The GPF wizard's live DH table as drawn in the last frame: one row per joint,
+  /// cells "joint", "theta (deg)", "d (mm)", "a (mm)", "alpha (deg)" (empty when closed).
+  const std::vector<std::vector<std::string>>& wizard_dh_table() const { return gpf_dh_shown_; }
+  /// Why the wizard refused the last entry (empty: it took it).
+  const std::string& wizard_error() const { return gpf_error_; }
+  /// 0: frame selection, 1: lengths and offsets.
+  int wizard_step() const { return gpf_step_; }
   const std::string& status_message() const { return status_; }
   /// The selected node's name (empty: none).
   const std::string& selection() const { return selected_; }
@@ -189,6 +197,8 @@ class Editor {
   // GPF wizard: a robot being modelled, not yet in the scene.
   ObjectPtr gpf_draft_;
   int gpf_step_ = 0;
+  std::string gpf_error_;                             // why the last entry was refused
+  std::vector<std::vector<std::string>> gpf_dh_shown_;  // the DH table's cells as drawn
 };
 
 }  // namespace ukms::gui

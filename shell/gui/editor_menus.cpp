@@ -136,7 +136,9 @@ void Editor::menu_bar() {
       show_gpf_wizard_ = true;
       gpf_step_ = 0;
       gpf_draft_.reset();
+      gpf_error_.clear();
     }
+    probe_.record("menu.robot.model");
     if (!has_gpf && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
       ImGui::SetTooltip("the robot.gpf object type is not loaded (see Plugins)");
     if (ImGui::MenuItem("Pendant View", nullptr, show_pendant_)) open_pendant();

@@ -72,8 +72,8 @@ void Editor::advance_simulation(double dt) {
 
 void Editor::path_window() {
   // Along the bottom of the work area: the robot and the pendant stay in view.
-  ImGui::SetNextWindowPos(ImVec2(318, std::max(80.0f, display_.y - 330)), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(std::clamp(display_.x - 760.0f, 300.0f, 520.0f), 296), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(318, std::max(80.0f, display_.y - 400)), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(std::clamp(display_.x - 760.0f, 300.0f, 520.0f), 370), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Path and simulation", &show_paths_)) {
     ImGui::End();
     return;
@@ -101,8 +101,11 @@ void Editor::path_window() {
 
   std::optional<std::size_t> move_up, move_down, remove;
   bool edited = false;
+  // Tall enough for eight moves without scrolling; longer paths scroll.
+  const float row_height = ImGui::GetFrameHeightWithSpacing();
+  const float table_height = row_height * (float(std::min<std::size_t>(path->moves.size(), 8)) + 1.4f);
   if (ImGui::BeginTable("##moves", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY,
-                        ImVec2(0, 120))) {
+                        ImVec2(0, table_height))) {
     ImGui::TableSetupScrollFreeze(0, 1);
     ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, 22);
     ImGui::TableSetupColumn("target");
@@ -112,6 +115,7 @@ void Editor::path_window() {
     ImGui::TableHeadersRow();
     for (std::size_t i = 0; i < path->moves.size(); ++i) {
       PathMove& m = path->moves[i];
+      const std::string id = "path.move." + std::to_string(i + 1);
       ImGui::PushID(int(i));
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
@@ -119,7 +123,9 @@ void Editor::path_window() {
       ImGui::TableSetColumnIndex(1);
       std::string name = m.target;
       ImGui::SetNextItemWidth(-1);
-      if (ImGui::InputText("##name", &name, ImGuiInputTextFlags_EnterReturnsTrue) && name != m.target && !name.empty()) {
+      const bool renamed = ImGui::InputText("##name", &name, ImGuiInputTextFlags_EnterReturnsTrue);
+      probe_.record(id + ".name");
+      if (renamed && name != m.target && !name.empty()) {
         // Renaming a target renames its node; every move that uses it follows.
         if (auto node = cell.scene.find(m.target)) {
           document_.checkpoint("Rename " + m.target);
@@ -139,31 +145,39 @@ void Editor::path_window() {
       if (!cell.scene.find(m.target)) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "missing target");
       ImGui::TableSetColumnIndex(2);
       ImGui::SetNextItemWidth(-1);
-      if (ImGui::BeginCombo("##type", std::string(to_string(m.type)).c_str())) {
-        for (MoveType t : {MoveType::joint, MoveType::linear, MoveType::circular})
+      const bool type_open = ImGui::BeginCombo("##type", std::string(to_string(m.type)).c_str());
+      probe_.record(id + ".type");
+      if (type_open) {
+        for (MoveType t : {MoveType::joint, MoveType::linear, MoveType::circular}) {
           if (ImGui::Selectable(std::string(to_string(t)).c_str(), t == m.type) && t != m.type) {
             document_.checkpoint("Move type of " + m.target);
             m.type = t;
             edited = true;
           }
+          probe_.record(id + ".type." + std::string(to_string(t)));
+        }
         ImGui::EndCombo();
       }
       ImGui::TableSetColumnIndex(3);
       ImGui::SetNextItemWidth(-1);
       double speed = m.speed;
-      if (ImGui::InputDouble(m.type == MoveType::joint ? "##pct" : "##mms", &speed, 0, 0,
-                             m.type == MoveType::joint ? "%.0f %%" : "%.0f mm/s") &&
-          speed > 0) {
+      const bool speed_changed = ImGui::InputDouble(m.type == MoveType::joint ? "##pct" : "##mms", &speed, 0, 0,
+                                                    m.type == MoveType::joint ? "%.0f %%" : "%.0f mm/s");
+      probe_.record(id + ".speed");
+      if (speed_changed && speed > 0) {
         begin_edit("Speed of " + m.target);
         m.speed = speed;
         edited = true;
       }
       ImGui::TableSetColumnIndex(4);
       if (ImGui::ArrowButton("##up", ImGuiDir_Up)) move_up = i;
+      probe_.record(id + ".up");
       ImGui::SameLine();
       if (ImGui::ArrowButton("##down", ImGuiDir_Down)) move_down = i;
+      probe_.record(id + ".down");
       ImGui::SameLine();
       if (ImGui::SmallButton("x")) remove = i;
+      probe_.record(id + ".remove");
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("Remove from the path (the target point stays)");
       ImGui::PopID();
     }
@@ -199,7 +213,9 @@ void Editor::path_window() {
   }
   probe_.record("sim.play");
   ImGui::SameLine();
-  if (ImGui::Button("Step", ImVec2(60, 0))) {
+  const bool step = ImGui::Button("Step", ImVec2(60, 0));
+  probe_.record("sim.step");
+  if (step) {
     // To the next target's arrival time.
     if (!simulation_.solution) solve_current_path();
     if (simulation_.solution) {
@@ -216,21 +232,26 @@ void Editor::path_window() {
   }
   ImGui::SameLine();
   if (ImGui::Button("Stop", ImVec2(60, 0))) stop_simulation();
+  probe_.record("sim.stop");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(120);
   float speed = float(simulation_.speed);
   if (ImGui::SliderFloat("speed", &speed, 0.1f, 4.0f, "%.1fx")) simulation_.speed = speed;
+  probe_.record("sim.speed");
   if (simulation_.solution) {
     const PathSolution& s = *simulation_.solution;
     const float progress = s.cycle_time_s > 0 ? float(simulation_.time_s / s.cycle_time_s) : 0.0f;
     char text[64];
     std::snprintf(text, sizeof text, "%.2f / %.2f s", simulation_.time_s, s.cycle_time_s);
     ImGui::ProgressBar(progress, ImVec2(-1, 0), text);
+    probe_.record("sim.progress");
+    simulation_.shown_progress = progress;
     ImGui::Text("solver %s; %s; %d errors, %d warnings", s.solver_id.c_str(),
                 s.complete() ? "runs as programmed" : "cannot run as programmed", s.count(Severity::error),
                 s.count(Severity::warning));
     ImGui::BeginChild("##findings", ImVec2(0, 0), true);
-    for (const Finding& f : s.findings) {
+    for (std::size_t k = 0; k < s.findings.size(); ++k) {
+      const Finding& f = s.findings[k];
       const ImVec4 colour = f.severity == Severity::error     ? ImVec4(1, 0.35f, 0.3f, 1)
                             : f.severity == Severity::warning ? ImVec4(1, 0.8f, 0.3f, 1)
                                                               : ImVec4(0.7f, 0.8f, 1, 1);
@@ -238,6 +259,7 @@ void Editor::path_window() {
       ImGui::TextColored(colour, "[%s] %s, move %d (%s) at %.0f%%: %s", std::string(to_string(f.severity)).c_str(),
                          std::string(to_string(f.kind)).c_str(), f.segment + 1, where.c_str(), f.fraction * 100,
                          f.message.c_str());
+      probe_.record("sim.finding." + std::to_string(k + 1));
     }
     if (s.findings.empty()) ImGui::TextDisabled("No findings.");
     ImGui::EndChild();

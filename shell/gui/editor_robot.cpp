@@ -343,7 +343,7 @@ void Editor::learn_target() {
 }
 
 void Editor::gpf_wizard() {
-  ImGui::SetNextWindowSize(ImVec2(640, 520), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(640, 600), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Robot model (GPF)", &show_gpf_wizard_)) {
     ImGui::End();
     return;
@@ -371,6 +371,9 @@ void Editor::gpf_wizard() {
   ImGui::Text("Step %d of 2: %s", gpf_step_ + 1,
               gpf_step_ == 0 ? "select each joint's coordinate frame" : "enter the arm lengths and offsets");
   ImGui::Separator();
+  // The fields scroll; the DH table and the buttons below them stay in view.
+  const float row = ImGui::GetFrameHeightWithSpacing();
+  ImGui::BeginChild("##gpf_fields", ImVec2(0, -row * (float(robot ? robot->chain().dof() : 0) + 4.5f)));
   for (const PropertyInfo& info : family) {
     if ((info.group == first_group) != (gpf_step_ == 0)) continue;
     auto value = draft.get(info.key);
@@ -380,18 +383,34 @@ void Editor::gpf_wizard() {
     const std::string label = (info.label.empty() ? info.key : info.label) + (info.unit.empty() ? "" : " (" + info.unit + ")") +
                               "##gpf" + info.key;
     switch (info.type) {
-      case PropertyType::number: changed = ImGui::InputDouble(label.c_str(), &std::get<double>(v), 0, 0, "%.3f"); break;
-      case PropertyType::integer: changed = ImGui::InputScalar(label.c_str(), ImGuiDataType_S64, &std::get<long long>(v)); break;
-      case PropertyType::boolean: changed = ImGui::Checkbox(label.c_str(), &std::get<bool>(v)); break;
-      case PropertyType::text: changed = ImGui::InputText(label.c_str(), &std::get<std::string>(v)); break;
+      case PropertyType::number:
+        changed = ImGui::InputDouble(label.c_str(), &std::get<double>(v), 0, 0, "%.3f");
+        probe_.record("gpf." + info.key);
+        break;
+      case PropertyType::integer:
+        changed = ImGui::InputScalar(label.c_str(), ImGuiDataType_S64, &std::get<long long>(v));
+        probe_.record("gpf." + info.key);
+        break;
+      case PropertyType::boolean:
+        changed = ImGui::Checkbox(label.c_str(), &std::get<bool>(v));
+        probe_.record("gpf." + info.key);
+        break;
+      case PropertyType::text:
+        changed = ImGui::InputText(label.c_str(), &std::get<std::string>(v));
+        probe_.record("gpf." + info.key);
+        break;
       case PropertyType::enumeration: {
         std::string& s = std::get<std::string>(v);
-        if (ImGui::BeginCombo(label.c_str(), s.c_str())) {
-          for (const std::string& o : info.options)
+        const bool open = ImGui::BeginCombo(label.c_str(), s.c_str());
+        probe_.record("gpf." + info.key);
+        if (open) {
+          for (const std::string& o : info.options) {
             if (ImGui::Selectable(o.c_str(), o == s)) {
               s = o;
               changed = true;
             }
+            probe_.record("gpf." + info.key + "." + o);
+          }
           ImGui::EndCombo();
         }
         break;
@@ -403,6 +422,7 @@ void Editor::gpf_wizard() {
           ImGui::PushID(int(k) + 1000 * int(info.key.size()));
           ImGui::SetNextItemWidth(120);
           changed |= ImGui::InputDouble(("[" + std::to_string(k + 1) + "]##" + info.key).c_str(), &list[k], 0, 0, "%.2f");
+          probe_.record("gpf." + info.key + "." + std::to_string(k + 1));
           if (k % 3 != 2 && k + 1 < list.size()) ImGui::SameLine();
           ImGui::PopID();
         }
@@ -411,10 +431,20 @@ void Editor::gpf_wizard() {
       default: ImGui::TextDisabled("%s: edit after adding", info.key.c_str()); break;
     }
     if (ImGui::IsItemHovered() && !info.description.empty()) ImGui::SetTooltip("%s", info.description.c_str());
-    if (changed)
-      if (Status s = draft.set(info.key, v); !s) set_status(s.message());
+    if (changed) {
+      if (Status s = draft.set(info.key, v); !s) {
+        gpf_error_ = s.message();
+        set_status(s.message());
+      } else {
+        gpf_error_.clear();
+      }
+    }
   }
-  // The live DH table of the model as it stands.
+  ImGui::EndChild();
+  // Why the last entry was refused (the model keeps its previous value).
+  if (!gpf_error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", gpf_error_.c_str());
+  // The live DH table of the model as it stands; the shown text is kept for tests.
+  gpf_dh_shown_.clear();
   if (robot) {
     ImGui::Spacing();
     ImGui::TextDisabled("DH table (classic: theta offset, d, a, alpha)");
@@ -424,26 +454,40 @@ void Editor::gpf_wizard() {
       ImGui::TableHeadersRow();
       for (int i = 0; i < chain.dof(); ++i) {
         const DhRow& r = chain.row(i);
+        char cells[5][32];
+        std::snprintf(cells[0], sizeof cells[0], "%d%s", i + 1, r.type == JointType::prismatic ? " (P)" : "");
+        std::snprintf(cells[1], sizeof cells[1], "%.2f", rad_to_deg(r.theta));
+        std::snprintf(cells[2], sizeof cells[2], "%.2f", r.d);
+        std::snprintf(cells[3], sizeof cells[3], "%.2f", r.a);
+        std::snprintf(cells[4], sizeof cells[4], "%.2f", rad_to_deg(r.alpha));
         ImGui::TableNextRow();
-        ImGui::TableSetColumnIndex(0);
-        ImGui::Text("%d%s", i + 1, r.type == JointType::prismatic ? " (P)" : "");
-        ImGui::TableSetColumnIndex(1);
-        ImGui::Text("%.2f", rad_to_deg(r.theta));
-        ImGui::TableSetColumnIndex(2);
-        ImGui::Text("%.2f", r.d);
-        ImGui::TableSetColumnIndex(3);
-        ImGui::Text("%.2f", r.a);
-        ImGui::TableSetColumnIndex(4);
-        ImGui::Text("%.2f", rad_to_deg(r.alpha));
+        std::vector<std::string>& shown = gpf_dh_shown_.emplace_back();
+        for (int c = 0; c < 5; ++c) {
+          ImGui::TableSetColumnIndex(c);
+          ImGui::TextUnformatted(cells[c]);
+          shown.emplace_back(cells[c]);
+        }
       }
       ImGui::EndTable();
     }
   }
   ImGui::Separator();
-  if (gpf_step_ == 1 && ImGui::Button("< Back")) gpf_step_ = 0;
-  if (gpf_step_ == 1) ImGui::SameLine();
-  if (gpf_step_ == 0 && ImGui::Button("Next >")) gpf_step_ = 1;
-  if (gpf_step_ == 1 && ImGui::Button("Add robot to the cell")) {
+  if (gpf_step_ == 1) {
+    if (ImGui::Button("< Back")) gpf_step_ = 0;
+    probe_.record("gpf.back");
+    ImGui::SameLine();
+  }
+  if (gpf_step_ == 0) {
+    if (ImGui::Button("Next >")) gpf_step_ = 1;
+    probe_.record("gpf.next");
+  }
+  if (gpf_step_ != 1) {
+    ImGui::End();
+    return;
+  }
+  const bool add = ImGui::Button("Add robot to the cell");
+  probe_.record("gpf.add");
+  if (add) {
     document_.checkpoint("Add GPF robot");
     Scene& scene = document_.cell().scene;
     const std::string name = scene.unique_name("robot");

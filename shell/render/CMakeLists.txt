@@ -8,8 +8,10 @@ pkg_check_modules(UKMS_OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 add_library(ukms-render STATIC
   camera.cpp
+  draw_list.cpp
   geometry_cache.cpp
   image.cpp
+  mesh_lod.cpp
   overlay.cpp
   scene_renderer.cpp
   shader_program.cpp)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "render/mesh_lod.hpp"
+
 namespace ukms::render {
 
 void to_rgba8(const Colour& c, std::uint8_t out[4]) {
@@ -27,6 +29,7 @@ bool visible_with_ancestors(const Scene& scene, NodeId n) {
 }  // namespace
 
 void GeometryCache::clear() {
+  ++change_count_;
   meshes_.clear();
   slots_.clear();
   slot_index_.clear();
@@ -40,35 +43,94 @@ const ObjectSlot* GeometryCache::slot(NodeId node) const {
   return it == slot_index_.end() ? nullptr : &slots_[it->second];
 }
 
-void GeometryCache::write_slot(const ObjectSlot& s, const Mesh& mesh, const Colour& colour) {
+std::size_t GeometryCache::CachedMesh::total_vertices() const {
+  std::size_t n = mesh.vertex_count();
+  for (const Mesh& m : coarse) n += m.vertex_count();
+  return n;
+}
+
+std::size_t GeometryCache::CachedMesh::total_indices() const {
+  std::size_t n = mesh.triangles.size();
+  for (const Mesh& m : coarse) n += m.triangles.size();
+  return n;
+}
+
+void GeometryCache::prepare(CachedMesh& c, bool animated) const {
+  c.coarse.clear();
+  c.coarse_error_mm.clear();
+  c.closed.assign(1, !animated && is_closed_outward(c.mesh));
+  if (animated || c.mesh.triangle_count() < 24) return;
+  // Box sides of the mesh: the clustering error bound is one cell's diagonal.
+  float lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  for (std::size_t k = 0; k + 2 < c.mesh.positions.size(); k += 3)
+    for (std::size_t a = 0; a < 3; ++a) {
+      const float v = c.mesh.positions[k + a];
+      if (k == 0 || v < lo[a]) lo[a] = v;
+      if (k == 0 || v > hi[a]) hi[a] = v;
+    }
+  std::size_t previous = c.mesh.triangle_count();
+  for (int divisions : {8, 4, 2}) {
+    Mesh m = cluster_vertices(c.mesh, divisions);
+    // Worth keeping only when clearly cheaper than the level before.
+    if (m.triangles.empty() || m.triangle_count() * 10 > previous * 6) continue;
+    double diagonal = 0;
+    for (int a = 0; a < 3; ++a) diagonal += std::pow((hi[a] - lo[a]) / divisions, 2);
+    previous = m.triangle_count();
+    c.closed.push_back(is_closed_outward(m));
+    c.coarse_error_mm.push_back(static_cast<float>(std::sqrt(diagonal)));
+    c.coarse.push_back(std::move(m));
+    if (int(c.coarse.size()) + 1 >= kMaxLevelsOfDetail) break;
+  }
+}
+
+void GeometryCache::write_slot(ObjectSlot& s, const CachedMesh& c, const Colour& colour) {
   const Eigen::Matrix4d& M = s.world_T_object;
   const Eigen::Matrix3d R = M.block<3, 3>(0, 0);
+  // A mirroring placement turns the winding inside out: swap two corners back.
+  const bool mirrored = R.determinant() < 0;
   std::uint8_t rgba[4];
   to_rgba8(colour, rgba);
-  for (std::uint32_t v = 0; v < s.vertex_count; ++v) {
-    const std::size_t k = std::size_t(v) * 3;
-    const Eigen::Vector3d p = (M * Eigen::Vector4d(mesh.positions[k], mesh.positions[k + 1],
-                                                   mesh.positions[k + 2], 1.0)).head<3>();
-    Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
-    if (k + 2 < mesh.normals.size())
-      n = R * Eigen::Vector3d(mesh.normals[k], mesh.normals[k + 1], mesh.normals[k + 2]);
-    MeshVertex& out = vertices_[s.first_vertex + v];
-    for (int i = 0; i < 3; ++i) {
-      out.position[i] = static_cast<float>(p[i]);
-      out.normal[i] = static_cast<float>(n[i]);
+  s.transparent = rgba[3] < 255;
+  std::uint32_t vertex = s.first_vertex, index = s.first_index;
+  s.level_count = 0;
+  auto write_level = [&](const Mesh& mesh, float error_mm, bool closed) {
+    const std::uint32_t base = vertex;
+    const std::size_t count = mesh.vertex_count();
+    for (std::size_t v = 0; v < count; ++v) {
+      const std::size_t k = v * 3;
+      const Eigen::Vector3d p = (M * Eigen::Vector4d(mesh.positions[k], mesh.positions[k + 1],
+                                                     mesh.positions[k + 2], 1.0)).head<3>();
+      Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
+      if (k + 2 < mesh.normals.size())
+        n = R * Eigen::Vector3d(mesh.normals[k], mesh.normals[k + 1], mesh.normals[k + 2]);
+      MeshVertex& out = vertices_[vertex++];
+      for (int i = 0; i < 3; ++i) {
+        out.position[i] = static_cast<float>(p[i]);
+        out.normal[i] = static_cast<float>(n[i]);
+      }
+      std::copy_n(rgba, 4, out.rgba);
     }
-    std::copy_n(rgba, 4, out.rgba);
-  }
-  for (std::uint32_t i = 0; i < s.index_count; ++i)
-    indices_[s.first_index + i] = s.first_vertex + mesh.triangles[i];
+    DetailLevel& level = s.levels[s.level_count++];
+    level.first_index = index;
+    level.index_count = static_cast<std::uint32_t>(mesh.triangles.size());
+    level.error_mm = error_mm;
+    level.closed = closed;
+    for (std::size_t i = 0; i + 2 < mesh.triangles.size(); i += 3) {
+      indices_[index++] = base + mesh.triangles[i];
+      indices_[index++] = base + mesh.triangles[i + (mirrored ? 2 : 1)];
+      indices_[index++] = base + mesh.triangles[i + (mirrored ? 1 : 2)];
+    }
+  };
+  write_level(c.mesh, 0.0f, c.closed.front());
+  for (std::size_t l = 0; l < c.coarse.size(); ++l) write_level(c.coarse[l], c.coarse_error_mm[l], c.closed[l + 1]);
   // Lines are drawn a little darker than the surfaces so edges read on any colour.
   const Colour dark{colour.r * 0.45f, colour.g * 0.45f, colour.b * 0.45f, 1.0f};
   std::uint8_t line_rgba[4];
   to_rgba8(dark, line_rgba);
   for (std::uint32_t v = 0; v < s.line_vertex_count; ++v) {
     const std::size_t k = std::size_t(v) * 3;
-    const Eigen::Vector3d p = (M * Eigen::Vector4d(mesh.line_positions[k], mesh.line_positions[k + 1],
-                                                   mesh.line_positions[k + 2], 1.0)).head<3>();
+    const Eigen::Vector3d p = (M * Eigen::Vector4d(c.mesh.line_positions[k], c.mesh.line_positions[k + 1],
+                                                   c.mesh.line_positions[k + 2], 1.0)).head<3>();
     LineVertex& out = line_vertices_[s.first_line_vertex + v];
     for (int i = 0; i < 3; ++i) out.position[i] = static_cast<float>(p[i]);
     std::copy_n(line_rgba, 4, out.rgba);
@@ -77,12 +139,13 @@ void GeometryCache::write_slot(const ObjectSlot& s, const Mesh& mesh, const Colo
 
 CacheUpdate GeometryCache::sync(const Scene& scene) {
   CacheUpdate update;
+  ++sync_count_;
   const std::vector<NodeId> order = scene.preorder();
 
   // Pass 1: which nodes draw, their meshes and poses; does the layout still fit?
   struct Entry {
     NodeId node;
-    const Mesh* mesh;
+    const CachedMesh* mesh;
     std::uint64_t revision;
     Eigen::Matrix4d world;
     bool retessellated;
@@ -97,21 +160,29 @@ CacheUpdate GeometryCache::sync(const Scene& scene) {
     // at 1, so the object's address is part of the key.
     const bool fresh = cached.revision != obj.revision() || cached.object != &obj;
     if (fresh) {
-      cached.mesh = obj.tessellate();
+      Mesh mesh = obj.tessellate();
+      // A new revision with the same triangles (a move, a colour) keeps the levels.
+      const bool same = !cached.closed.empty() && mesh.positions == cached.mesh.positions &&
+                        mesh.triangles == cached.mesh.triangles && mesh.normals == cached.mesh.normals;
+      cached.mesh = std::move(mesh);
+      if (!same) {
+        prepare(cached, cached.changed_at_sync + 1 == sync_count_);
+        cached.changed_at_sync = sync_count_;
+      }
       cached.object = &obj;
       cached.revision = obj.revision();
       ++update.objects_tessellated;
     }
     if (cached.mesh.empty()) continue;
-    entries.push_back({n, &cached.mesh, obj.revision(), scene.world_T_node(n).matrix(), fresh});
+    entries.push_back({n, &cached, obj.revision(), scene.world_T_node(n).matrix(), fresh});
   }
 
   bool layout = entries.size() != slots_.size();
   for (std::size_t i = 0; !layout && i < entries.size(); ++i) {
     const ObjectSlot& s = slots_[i];
-    const Mesh& m = *entries[i].mesh;
-    layout = s.node != entries[i].node || s.vertex_count != m.vertex_count() ||
-             s.index_count != m.triangles.size() || s.line_vertex_count != m.line_positions.size() / 3;
+    const CachedMesh& m = *entries[i].mesh;
+    layout = s.node != entries[i].node || s.vertex_count != m.total_vertices() ||
+             s.index_span != m.total_indices() || s.line_vertex_count != m.mesh.line_positions.size() / 3;
   }
 
   if (layout) {
@@ -123,13 +194,14 @@ CacheUpdate GeometryCache::sync(const Scene& scene) {
       ObjectSlot s;
       s.node = e.node;
       s.first_vertex = nv;
-      s.vertex_count = static_cast<std::uint32_t>(e.mesh->vertex_count());
+      s.vertex_count = static_cast<std::uint32_t>(e.mesh->total_vertices());
       s.first_index = ni;
-      s.index_count = static_cast<std::uint32_t>(e.mesh->triangles.size());
+      s.index_count = static_cast<std::uint32_t>(e.mesh->mesh.triangles.size());
+      s.index_span = static_cast<std::uint32_t>(e.mesh->total_indices());
       s.first_line_vertex = nl;
-      s.line_vertex_count = static_cast<std::uint32_t>(e.mesh->line_positions.size() / 3);
+      s.line_vertex_count = static_cast<std::uint32_t>(e.mesh->mesh.line_positions.size() / 3);
       nv += s.vertex_count;
-      ni += s.index_count;
+      ni += s.index_span;
       nl += s.line_vertex_count;
       slot_index_[e.node] = slots_.size();
       slots_.push_back(s);
@@ -140,6 +212,7 @@ CacheUpdate GeometryCache::sync(const Scene& scene) {
   }
 
   // Pass 2: rewrite what moved or changed.
+  std::size_t changes = layout ? 1 : 0;
   for (std::size_t i = 0; i < entries.size(); ++i) {
     ObjectSlot& s = slots_[i];
     const Entry& e = entries[i];
@@ -147,16 +220,18 @@ CacheUpdate GeometryCache::sync(const Scene& scene) {
     s.revision = e.revision;
     s.world_T_object = e.world;
     write_slot(s, *e.mesh, scene.object(e.node).colour());
+    ++changes;
     s.bounds.setEmpty();
     for (std::uint32_t v = 0; v < s.vertex_count; ++v)
       s.bounds.extend(Eigen::Vector3f(vertices_[s.first_vertex + v].position).cast<double>());
     for (std::uint32_t v = 0; v < s.line_vertex_count; ++v)
       s.bounds.extend(Eigen::Vector3f(line_vertices_[s.first_line_vertex + v].position).cast<double>());
     update.vertices.include(s.first_vertex, s.first_vertex + s.vertex_count);
-    update.indices.include(s.first_index, s.first_index + s.index_count);
+    update.indices.include(s.first_index, s.first_index + s.index_span);
     update.line_vertices.include(s.first_line_vertex, s.first_line_vertex + s.line_vertex_count);
   }
 
+  if (changes > 0) ++change_count_;
   // Forget meshes of nodes that are gone.
   if (meshes_.size() > order.size() + 16) {
     std::unordered_map<NodeId, CachedMesh> kept;

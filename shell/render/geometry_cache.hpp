@@ -1,7 +1,9 @@
 #pragma once
 // The scene's tessellated geometry in world coordinates, batched into one vertex
-// array and one index array so that the whole cell is drawn with one call (a draw
+// array and one index array so that the whole cell is drawn with few calls (a draw
 // call costs ~9 us on llvmpipe: one per object cannot reach 10,000 objects at 60 Hz).
+// Each object also keeps coarser levels of detail, and whether its back faces may
+// be culled; the renderer picks per frame what to draw (see DrawList).
 // GL-free: the renderer uploads what sync() reports as changed; picking uses the
 // same arrays. Not thread-safe.
 
@@ -27,15 +29,36 @@ struct LineVertex {
   std::uint8_t rgba[4];
 };
 
+/// Coarser copies of a mesh kept next to the full one (see mesh_lod.hpp).
+inline constexpr int kMaxLevelsOfDetail = 4;
+
+/// One level of detail of a slot: an index range into the batch and how far its
+/// surface may be from the full mesh.
+struct DetailLevel {
+  std::uint32_t first_index = 0, index_count = 0;
+  float error_mm = 0.0f;  ///< 0 for the full mesh
+  /// Closed and wound counter-clockwise seen from outside (world frame): back faces
+  /// may be culled.
+  bool closed = false;
+};
+
 /// Where one node's geometry sits in the batch.
 struct ObjectSlot {
   NodeId node = kRootNode;
   std::uint64_t revision = 0;
   Eigen::Matrix4d world_T_object = Eigen::Matrix4d::Identity();
+  /// Every vertex of the slot, all levels of detail.
   std::uint32_t first_vertex = 0, vertex_count = 0;
+  /// The full mesh (picking, the selection outline); the same as levels[0].
   std::uint32_t first_index = 0, index_count = 0;
   std::uint32_t first_line_vertex = 0, line_vertex_count = 0;
   Eigen::AlignedBox3d bounds;  ///< world; empty for no geometry
+  /// levels[0] is the full mesh, then coarser ones, error increasing.
+  DetailLevel levels[kMaxLevelsOfDetail];
+  int level_count = 1;
+  /// Indices of every level (the slot's span in the index batch).
+  std::uint32_t index_span = 0;
+  bool transparent = false;  ///< colour alpha below 1: drawn blended, after the opaque
 };
 
 /// A half-open range of elements to upload again.
@@ -78,6 +101,9 @@ class GeometryCache {
   const std::vector<LineVertex>& line_vertices() const { return line_vertices_; }
   const std::vector<ObjectSlot>& slots() const { return slots_; }
   const ObjectSlot* slot(NodeId node) const;
+  /// Bumped by every sync() that changed a slot or the layout: draw lists built
+  /// from an older value are stale.
+  std::uint64_t change_count() const { return change_count_; }
 
   /// World bounds of everything drawn (empty when nothing is).
   Eigen::AlignedBox3d bounds() const;
@@ -89,8 +115,17 @@ class GeometryCache {
     const Object3D* object = nullptr;
     std::uint64_t revision = 0;
     Mesh mesh;
+    std::vector<Mesh> coarse;       ///< levels of detail 1.. (triangles only)
+    std::vector<float> coarse_error_mm;
+    std::vector<bool> closed;       ///< per level, the full mesh first
+    std::uint64_t changed_at_sync = ~std::uint64_t(0);  ///< the sync() that last brought new triangles
+    std::size_t total_vertices() const;
+    std::size_t total_indices() const;
   };
-  void write_slot(const ObjectSlot& slot, const Mesh& mesh, const Colour& colour);
+  /// Levels of detail and closedness; `animated`: the triangles change every frame
+  /// (a moving robot), so only the full mesh is kept, drawn without culling.
+  void prepare(CachedMesh& cached, bool animated) const;
+  void write_slot(ObjectSlot& slot, const CachedMesh& mesh, const Colour& colour);
 
   std::unordered_map<NodeId, CachedMesh> meshes_;
   std::vector<ObjectSlot> slots_;
@@ -98,6 +133,8 @@ class GeometryCache {
   std::vector<MeshVertex> vertices_;
   std::vector<std::uint32_t> indices_;
   std::vector<LineVertex> line_vertices_;
+  std::uint64_t change_count_ = 0;
+  std::uint64_t sync_count_ = 0;
 };
 
 /// Colour to 8-bit RGBA, clamped.

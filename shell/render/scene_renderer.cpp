@@ -47,7 +47,7 @@ void main() {
   float head = max(dot(n, v), 0.0);
   float spec = pow(max(dot(n, normalize(l + v)), 0.0), 48.0) * 0.22;
   vec3 base = mix(v_colour.rgb, u_tint.rgb, u_tint.a);
-  frag_colour = vec4(base * (0.26 + 0.46 * key + 0.32 * head) + vec3(spec), 1.0);
+  frag_colour = vec4(base * (0.26 + 0.46 * key + 0.32 * head) + vec3(spec), v_colour.a);
 }
 )";
 
@@ -111,10 +111,10 @@ SceneRenderer::SceneRenderer() = default;
 
 SceneRenderer::~SceneRenderer() {
   if (!initialised()) return;
-  const GLuint buffers[] = {mesh_vbo_, mesh_ebo_, scene_line_vbo_, overlay_vbo_, markers_vbo_};
-  glDeleteBuffers(5, buffers);
-  const GLuint arrays[] = {mesh_vao_, scene_line_vao_, overlay_vao_, markers_vao_, background_vao_};
-  glDeleteVertexArrays(5, arrays);
+  const GLuint buffers[] = {mesh_vbo_, mesh_ebo_, list_ebo_, scene_line_vbo_, overlay_vbo_, markers_vbo_};
+  glDeleteBuffers(6, buffers);
+  const GLuint arrays[] = {mesh_vao_, list_vao_, scene_line_vao_, overlay_vao_, markers_vao_, background_vao_};
+  glDeleteVertexArrays(6, arrays);
 }
 
 Status SceneRenderer::init() {
@@ -137,21 +137,26 @@ Status SceneRenderer::init() {
   line_program_ = std::move(*line);
   background_program_ = std::move(*background);
 
-  glGenVertexArrays(1, &mesh_vao_);
   glGenBuffers(1, &mesh_vbo_);
   glGenBuffers(1, &mesh_ebo_);
-  glBindVertexArray(mesh_vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_ebo_);
-  glEnableVertexAttribArray(kPosition);
-  glVertexAttribPointer(kPosition, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
-                        reinterpret_cast<void*>(offsetof(MeshVertex, position)));
-  glEnableVertexAttribArray(kNormal);
-  glVertexAttribPointer(kNormal, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
-                        reinterpret_cast<void*>(offsetof(MeshVertex, normal)));
-  glEnableVertexAttribArray(kColour);
-  glVertexAttribPointer(kColour, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(MeshVertex),
-                        reinterpret_cast<void*>(offsetof(MeshVertex, rgba)));
+  glGenBuffers(1, &list_ebo_);
+  // Two vertex arrays on the same vertices: the whole batch (the selection) and the
+  // frame's draw list.
+  for (auto [vao, ebo] : {std::pair{&mesh_vao_, mesh_ebo_}, std::pair{&list_vao_, list_ebo_}}) {
+    glGenVertexArrays(1, vao);
+    glBindVertexArray(*vao);
+    glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo);
+    glEnableVertexAttribArray(kPosition);
+    glVertexAttribPointer(kPosition, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
+                          reinterpret_cast<void*>(offsetof(MeshVertex, position)));
+    glEnableVertexAttribArray(kNormal);
+    glVertexAttribPointer(kNormal, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
+                          reinterpret_cast<void*>(offsetof(MeshVertex, normal)));
+    glEnableVertexAttribArray(kColour);
+    glVertexAttribPointer(kColour, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(MeshVertex),
+                          reinterpret_cast<void*>(offsetof(MeshVertex, rgba)));
+  }
 
   for (auto [vao, vbo] : {std::pair{&scene_line_vao_, &scene_line_vbo_}, std::pair{&overlay_vao_, &overlay_vbo_},
                           std::pair{&markers_vao_, &markers_vbo_}}) {
@@ -213,6 +218,20 @@ void SceneRenderer::draw_lines(unsigned vao, unsigned vbo, std::size_t& capacity
   glDrawArrays(GL_LINES, 0, GLsizei(lines.size()));
 }
 
+bool SceneRenderer::update_draw_list(const FrameSettings& s, const Eigen::Matrix4d& view_proj) {
+  const ListKey key{view_proj, s.height, cache_.change_count(), s.draw, s.selected};
+  if (key.view_proj == list_key_.view_proj && key.height == list_key_.height &&
+      key.cache_changes == list_key_.cache_changes && key.options == list_key_.options && key.skip == list_key_.skip)
+    return false;
+  list_key_ = key;
+  build_draw_list(cache_, s.camera, double(s.width) / s.height, s.height, s.draw, s.selected, list_);
+  glBindVertexArray(list_vao_);
+  // A fresh store each time (orphaning): the last frame may still read the old one.
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(list_.indices.size() * sizeof(std::uint32_t)),
+               list_.indices.empty() ? nullptr : list_.indices.data(), GL_STREAM_DRAW);
+  return true;
+}
+
 void SceneRenderer::sync(const Scene& scene) {
   const CacheUpdate u = cache_.sync(scene);
   pending_.layout_changed = pending_.layout_changed || u.layout_changed;
@@ -260,7 +279,12 @@ FrameStats SceneRenderer::draw(const Scene& scene, const FrameSettings& s) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
 
-  // The whole cell in one call.
+  // The opaque part of the draw list: closed objects with back faces culled, then
+  // open ones (both faces lit, see the fragment shader).
+  stats.draw_list_rebuilt = update_draw_list(s, view_proj);
+  stats.objects_drawn = list_.objects_drawn;
+  stats.objects_culled = list_.objects_culled;
+  stats.triangles = list_.triangles();
   glUseProgram(mesh_program_.id());
   set_matrix(mesh_program_, "u_view_proj", view_proj);
   const Vector3 forward = s.camera.forward();
@@ -268,12 +292,59 @@ FrameStats SceneRenderer::draw(const Scene& scene, const FrameSettings& s) {
   set_vec3(mesh_program_, "u_view_dir", -forward);
   set_vec3(mesh_program_, "u_key_light", -forward + s.camera.up() * 0.8 - s.camera.right() * 0.5);
   glUniform4f(mesh_program_.uniform("u_tint"), 0, 0, 0, 0);
-  const auto index_count = GLsizei(cache_.indices().size());
-  if (index_count > 0) {
-    glBindVertexArray(mesh_vao_);
-    glDrawElements(GL_TRIANGLES, index_count, GL_UNSIGNED_INT, nullptr);
+  glBindVertexArray(list_vao_);
+  if (list_.closed_count > 0) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+    glDrawElements(GL_TRIANGLES, GLsizei(list_.closed_count), GL_UNSIGNED_INT, nullptr);
+    glDisable(GL_CULL_FACE);
     ++stats.draw_calls;
-    stats.triangles = cache_.indices().size() / 3;
+  }
+  if (list_.open_count > 0) {
+    glDrawElements(GL_TRIANGLES, GLsizei(list_.open_count), GL_UNSIGNED_INT,
+                   reinterpret_cast<void*>(std::uintptr_t(list_.closed_count) * sizeof(std::uint32_t)));
+    ++stats.draw_calls;
+  }
+  const ObjectSlot* selected_slot = s.selected ? cache_.slot(*s.selected) : nullptr;
+  if (selected_slot && selected_slot->index_count > 0) {
+    ++stats.objects_drawn;
+    stats.triangles += selected_slot->index_count / 3;
+  }
+  // The selection is left out of the list: it is drawn tinted, full detail, opaque
+  // ones here (before the transparent ones, which must see it through them).
+  const auto draw_selected_tinted = [&] {
+    const auto offset = reinterpret_cast<void*>(std::uintptr_t(selected_slot->first_index) * sizeof(std::uint32_t));
+    const Colour& c = s.selection_colour;
+    glUseProgram(mesh_program_.id());
+    glUniform4f(mesh_program_.uniform("u_tint"), c.r, c.g, c.b, 0.30f);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 1, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    glBindVertexArray(mesh_vao_);
+    glDrawElements(GL_TRIANGLES, GLsizei(selected_slot->index_count), GL_UNSIGNED_INT, offset);
+    glDisable(GL_STENCIL_TEST);
+    glUniform4f(mesh_program_.uniform("u_tint"), 0, 0, 0, 0);
+    ++stats.draw_calls;
+  };
+  if (selected_slot && selected_slot->index_count > 0 && !selected_slot->transparent) draw_selected_tinted();
+
+  // Transparent objects, far to near, blended over what is behind them; they write
+  // no depth, so what lies behind a transparent object stays visible through it.
+  if (list_.transparent_count > 0 || (selected_slot && selected_slot->transparent)) {
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    if (list_.transparent_count > 0) {
+      glBindVertexArray(list_vao_);
+      glDrawElements(GL_TRIANGLES, GLsizei(list_.transparent_count), GL_UNSIGNED_INT,
+                     reinterpret_cast<void*>(std::uintptr_t(list_.closed_count + list_.open_count) *
+                                             sizeof(std::uint32_t)));
+      ++stats.draw_calls;
+    }
+    if (selected_slot && selected_slot->index_count > 0 && selected_slot->transparent) draw_selected_tinted();
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
   }
 
   glUseProgram(line_program_.id());
@@ -298,16 +369,12 @@ FrameStats SceneRenderer::draw(const Scene& scene, const FrameSettings& s) {
   // Selection: tint what is visible and mark it in the stencil, then draw wide
   // edges where the stencil is clear: an outline around the silhouette.
   if (s.selected) {
-    if (const ObjectSlot* slot = cache_.slot(*s.selected); slot && slot->index_count > 0) {
+    if (const ObjectSlot* slot = selected_slot; slot && slot->index_count > 0) {
       const auto offset = reinterpret_cast<void*>(std::uintptr_t(slot->first_index) * sizeof(std::uint32_t));
       const Colour& c = s.selection_colour;
       glUseProgram(mesh_program_.id());
-      glUniform4f(mesh_program_.uniform("u_tint"), c.r, c.g, c.b, 0.30f);
       glEnable(GL_STENCIL_TEST);
-      glStencilFunc(GL_ALWAYS, 1, 0xff);
-      glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
       glBindVertexArray(mesh_vao_);
-      glDrawElements(GL_TRIANGLES, GLsizei(slot->index_count), GL_UNSIGNED_INT, offset);
       glUniform4f(mesh_program_.uniform("u_tint"), c.r, c.g, c.b, 1.0f);
       glStencilFunc(GL_NOTEQUAL, 1, 0xff);
       glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
@@ -319,7 +386,7 @@ FrameStats SceneRenderer::draw(const Scene& scene, const FrameSettings& s) {
       glLineWidth(1.0f);
       glDisable(GL_STENCIL_TEST);
       glEnable(GL_DEPTH_TEST);
-      stats.draw_calls += 2;
+      ++stats.draw_calls;
     }
     if (const ObjectSlot* slot = cache_.slot(*s.selected); slot && slot->line_vertex_count > 0) {
       const Colour& c = s.selection_colour;

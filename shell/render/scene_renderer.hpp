@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "render/camera.hpp"
+#include "render/draw_list.hpp"
 #include "render/geometry_cache.hpp"
 #include "render/overlay.hpp"
 #include "render/shader_program.hpp"
@@ -26,12 +27,21 @@ struct FrameSettings {
   Colour background_top{0.20f, 0.23f, 0.28f, 1};
   Colour background_bottom{0.42f, 0.45f, 0.50f, 1};
   Colour selection_colour{1.0f, 0.60f, 0.05f, 1};
+  /// Culling and levels of detail (all on by default; off reproduces drawing every
+  /// triangle of every object, for comparisons).
+  DrawOptions draw;
 };
+
+// The bench reports the extra counters when they exist.
+#define UKMS_RENDER_HAS_CULL_STATS 1
 
 struct FrameStats {
   int draw_calls = 0;
-  std::size_t triangles = 0;
+  std::size_t triangles = 0;            ///< sent to GL this frame
   std::size_t objects_tessellated = 0;
+  std::size_t objects_drawn = 0;        ///< inside the view (the selection included)
+  std::size_t objects_culled = 0;       ///< outside the view frustum
+  bool draw_list_rebuilt = false;       ///< false: the last frame's list was reused
 };
 
 class SceneRenderer {
@@ -59,10 +69,24 @@ class SceneRenderer {
   void upload(const CacheUpdate& update);
   void draw_lines(unsigned vao, unsigned vbo, std::size_t& capacity, const std::vector<LineVertex>& lines);
 
+  /// Rebuilds and uploads the draw list unless the view, the options and the
+  /// cache are those of the last frame.
+  bool update_draw_list(const FrameSettings& settings, const Eigen::Matrix4d& view_proj);
+
   GeometryCache cache_;
   CacheUpdate pending_;  // synced but not yet uploaded
   ShaderProgram mesh_program_, line_program_, background_program_;
   unsigned mesh_vao_ = 0, mesh_vbo_ = 0, mesh_ebo_ = 0;
+  // The frame's draw list: the same vertices, its own index buffer.
+  unsigned list_vao_ = 0, list_ebo_ = 0;
+  DrawList list_;
+  struct ListKey {
+    Eigen::Matrix4d view_proj = Eigen::Matrix4d::Zero();
+    int height = 0;
+    std::uint64_t cache_changes = ~std::uint64_t(0);
+    DrawOptions options;
+    std::optional<NodeId> skip;
+  } list_key_;
   unsigned scene_line_vao_ = 0, scene_line_vbo_ = 0;
   unsigned overlay_vao_ = 0, overlay_vbo_ = 0;
   unsigned background_vao_ = 0;

@@ -1,0 +1,38 @@
+#pragma once
+// What one frame draws of the geometry cache, GL-free: the objects inside the view
+// frustum, each at the coarsest level of detail whose error stays under a pixel,
+// grouped so the renderer needs three draw calls: closed opaque objects (back faces
+// culled), open opaque ones (both faces) and transparent ones, sorted back to front.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "render/camera.hpp"
+#include "render/geometry_cache.hpp"
+
+namespace ukms::render {
+
+struct DrawOptions {
+  bool frustum_culling = true;
+  bool levels_of_detail = true;
+  bool back_face_culling = true;  ///< for closed, outward-wound meshes only
+  /// Largest surface error a coarser level may show, in pixels of the viewport.
+  float max_error_px = 1.0f;
+  bool operator==(const DrawOptions&) const = default;
+};
+
+struct DrawList {
+  /// Batch indices: [closed opaque][open opaque][transparent, far to near].
+  std::vector<std::uint32_t> indices;
+  std::uint32_t closed_count = 0, open_count = 0, transparent_count = 0;  ///< indices
+  std::size_t objects_drawn = 0, objects_culled = 0;
+  std::size_t triangles() const { return indices.size() / 3; }
+};
+
+/// Fills `out` for a viewport of `height` pixels and aspect w / h. `skip` (the
+/// selection, drawn on its own) is left out.
+void build_draw_list(const GeometryCache& cache, const Camera& camera, double aspect, int height,
+                     const DrawOptions& options, std::optional<NodeId> skip, DrawList& out);
+
+}  // namespace ukms::render

@@ -1,0 +1,257 @@
+// Robot > Path and Simulation (thesis 4.2.6, 5.3.4), driven headless with synthetic
+// input: reorder, rename, delete targets, change move type and speed, save; play,
+// pause, step, stop the simulation and read the findings it lists.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "gui/headless_shell.hpp"
+#include "scratch_dir.hpp"
+#include "ukms/motion/cell_path.hpp"
+#include "ukms/scene/robot.hpp"
+
+namespace fs = std::filesystem;
+using namespace ukms;
+
+namespace {
+
+Registry& plugins() {
+  static Registry registry;
+  static const bool discovered = [] {
+    registry.discover({.directories = {UKMS_PLUGIN_DIR}, .default_locations = false});
+    return true;
+  }();
+  (void)discovered;
+  return registry;
+}
+
+std::string case_study_one_text() {
+  std::ifstream in(fs::path(UKMS_SOURCE_DIR) / "examples" / "case_study_1.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// Case study one written to this process' scratch folder, with `from` replaced by `to`.
+fs::path cell_file(const std::string& name, const std::string& from = "", const std::string& to = "") {
+  std::string text = case_study_one_text();
+  if (!from.empty()) {
+    const auto at = text.find(from);
+    REQUIRE_MESSAGE(at != std::string::npos, "case_study_1.yaml no longer holds '" << from << "'");
+    text.replace(at, from.size(), to);
+  }
+  const fs::path file = test::scratch_dir("shell") / name;
+  std::ofstream(file) << text;
+  return file;
+}
+
+std::vector<std::string> targets_of(const Path& path) {
+  std::vector<std::string> names;
+  for (const PathMove& m : path.moves) names.push_back(m.target);
+  return names;
+}
+
+const Path& the_path(gui::Editor& editor) {
+  const Path* p = editor.document().cell().find_path("cube edge");
+  REQUIRE(p != nullptr);
+  return *p;
+}
+
+JointVector robot_joints(gui::Editor& editor) {
+  const WorkCell& cell = editor.document().cell();
+  return as_robot(cell.scene.object(*cell.robot_node()))->joints();
+}
+
+/// Same joints to 1e-6 rad (trajectory samples end on the solved targets).
+void check_joints(const JointVector& got, const JointVector& want) {
+  REQUIRE(got.size() == want.size());
+  for (int j = 0; j < got.size(); ++j) {
+    CAPTURE(j + 1);
+    CHECK(std::abs(got[j] - want[j]) < 1e-6);
+  }
+}
+
+std::unique_ptr<gui::HeadlessShell> shell_with_paths_open(const fs::path& file) {
+  auto made = gui::HeadlessShell::create(plugins(), 1280, 900);
+  REQUIRE_MESSAGE(made, (made ? "" : made.error().message));
+  gui::HeadlessShell& shell = **made;
+  REQUIRE(shell.editor().open(file));
+  REQUIRE(shell.frames(2));
+  REQUIRE(shell.click("menu.robot"));
+  REQUIRE(shell.click("menu.robot.paths"));
+  REQUIRE(shell.frames(2));
+  return std::move(*made);
+}
+
+}  // namespace
+
+TEST_CASE("path panel: reorder, rename, delete, move type and speed reach the saved file") {
+  const fs::path file = cell_file("path_edits.yaml");
+  auto owned = shell_with_paths_open(file);
+  gui::HeadlessShell& shell = *owned;
+  gui::Editor& editor = shell.editor();
+  using Names = std::vector<std::string>;
+  REQUIRE(targets_of(the_path(editor)) == Names{"P1", "P2", "P3", "P4", "P5", "P6", "Home"});
+  // Every move has its row.
+  for (int k = 1; k <= 7; ++k) CHECK(editor.probe().find("path.move." + std::to_string(k) + ".name"));
+
+  // Move 3 up, then move 4 down: P1 P3 P2 P5 P4 P6 Home.
+  REQUIRE(shell.click("path.move.3.up"));
+  REQUIRE(shell.click("path.move.4.down"));
+  CHECK(targets_of(the_path(editor)) == Names{"P1", "P3", "P2", "P5", "P4", "P6", "Home"});
+  // The first row cannot move up.
+  REQUIRE(shell.click("path.move.1.up"));
+  CHECK(targets_of(the_path(editor)).front() == "P1");
+
+  // Rename the second row's target: the node is renamed, the move follows.
+  REQUIRE(shell.type_into("path.move.2.name", "Edge start"));
+  CHECK(targets_of(the_path(editor))[1] == "Edge start");
+  CHECK(editor.document().cell().scene.find("Edge start").has_value());
+  CHECK_FALSE(editor.document().cell().scene.find("P3").has_value());
+
+  // Move type and speed of that move.
+  REQUIRE(the_path(editor).moves[1].type == MoveType::linear);
+  REQUIRE(shell.click("path.move.2.type"));
+  REQUIRE(shell.click("path.move.2.type.joint"));
+  CHECK(the_path(editor).moves[1].type == MoveType::joint);
+  REQUIRE(shell.type_into("path.move.2.speed", "35"));
+  CHECK(the_path(editor).moves[1].speed == doctest::Approx(35));
+
+  // Delete the last move: the target point stays in the cell.
+  REQUIRE(shell.click("path.move.7.remove"));
+  CHECK(targets_of(the_path(editor)) == Names{"P1", "Edge start", "P2", "P5", "P4", "P6"});
+  CHECK(editor.document().cell().scene.find("Home").has_value());
+
+  REQUIRE(shell.click("menu.file"));
+  REQUIRE(shell.click("menu.file.save"));
+  {
+    auto saved = load_work_cell(file, plugins());
+    REQUIRE_MESSAGE(saved, (saved ? "" : saved.error().message));
+    const Path* path = saved->find_path("cube edge");
+    REQUIRE(path != nullptr);
+    CHECK(targets_of(*path) == Names{"P1", "Edge start", "P2", "P5", "P4", "P6"});
+    CHECK(path->moves[1].type == MoveType::joint);
+    CHECK(path->moves[1].speed == doctest::Approx(35));
+    CHECK(path->moves[2].type == MoveType::linear);
+    CHECK(path->moves[2].speed == doctest::Approx(250));
+    CHECK(saved->scene.find("Edge start").has_value());
+    CHECK_FALSE(saved->scene.find("P3").has_value());
+    CHECK(saved->scene.find("Home").has_value());
+  }
+
+  // Undo brings the deleted move back, then the old speed.
+  REQUIRE(shell.click("menu.edit"));
+  REQUIRE(shell.click("menu.edit.undo"));
+  CHECK(targets_of(the_path(editor)).size() == 7);
+  CHECK(targets_of(the_path(editor)).back() == "Home");
+}
+
+TEST_CASE("simulation: step and play move the robot along the solved trajectory; pause holds; stop restores") {
+  const fs::path file = cell_file("simulation.yaml");
+  auto owned = shell_with_paths_open(file);
+  gui::HeadlessShell& shell = *owned;
+  gui::Editor& editor = shell.editor();
+  const JointVector start = robot_joints(editor);
+
+  // What the path module itself says about this path.
+  auto direct = solve_path(editor.document().cell(), the_path(editor), plugins());
+  REQUIRE_MESSAGE(direct, (direct ? "" : direct.error().message));
+  REQUIRE(direct->complete());
+  REQUIRE(direct->targets.size() == 7);
+  REQUIRE(direct->cycle_time_s > 1.0);
+
+  // Step: to the arrival at each target in turn, the robot on the solved trajectory
+  // there (P1 has zone 0: exactly at its chosen solution; P2, P3 are flown by).
+  for (std::size_t k = 0; k < 3; ++k) {
+    CAPTURE(k + 1);
+    REQUIRE(shell.click("sim.step"));
+    REQUIRE(editor.simulation().solution.has_value());
+    CHECK_FALSE(editor.simulation().playing);
+    CHECK(editor.simulation().time_s == doctest::Approx(direct->targets[k].end_time_s));
+    check_joints(robot_joints(editor), joints_at(*direct, direct->targets[k].end_time_s));
+    if (k == 0) check_joints(robot_joints(editor), direct->targets[0].joints);
+    CHECK(editor.simulation().shown_progress ==
+          doctest::Approx(direct->targets[k].end_time_s / direct->cycle_time_s).epsilon(1e-5));
+    CHECK(editor.probe().find("sim.progress"));
+  }
+
+  // Play: time runs with the frames (1/60 s each) and the robot follows q(t).
+  const double t0 = editor.simulation().time_s;
+  REQUIRE(shell.click("sim.play"));
+  CHECK(editor.simulation().playing);
+  REQUIRE(shell.frames(30));
+  const double t1 = editor.simulation().time_s;
+  CHECK(t1 > t0 + 0.4);
+  CHECK(t1 < t0 + 0.7);
+  check_joints(robot_joints(editor), joints_at(*direct, t1));
+  CHECK(editor.simulation().shown_progress > float(t0 / direct->cycle_time_s));
+
+  // Pause: time and robot hold.
+  REQUIRE(shell.click("sim.play"));
+  CHECK_FALSE(editor.simulation().playing);
+  const double paused_at = editor.simulation().time_s;
+  const JointVector held = robot_joints(editor);
+  REQUIRE(shell.frames(20));
+  CHECK(editor.simulation().time_s == paused_at);
+  check_joints(robot_joints(editor), held);
+  check_joints(held, joints_at(*direct, paused_at));
+
+  // Speed slider to its right end (4x), play to the end: it stops at the cycle
+  // time, at the last target.
+  auto slider = editor.probe().find("sim.speed");
+  REQUIRE(slider);
+  REQUIRE(shell.click_at(slider->min.x + 118, slider->centre().y));  // the slider is 120 px wide
+  CHECK(editor.simulation().speed > 3.8);
+  REQUIRE(shell.click("sim.play"));
+  REQUIRE(shell.frames(int(direct->cycle_time_s * 60 / 3.8) + 10));
+  CHECK_FALSE(editor.simulation().playing);
+  CHECK(editor.simulation().time_s == doctest::Approx(direct->cycle_time_s));
+  CHECK(editor.simulation().shown_progress == doctest::Approx(1.0));
+  check_joints(robot_joints(editor), direct->targets.back().joints);
+
+  // Stop: the robot is back where it was before the simulation; nothing was edited.
+  REQUIRE(shell.click("sim.stop"));
+  check_joints(robot_joints(editor), start);
+  CHECK_FALSE(editor.document().modified());
+  // The panel lists what the path module found (warnings, notes), one line each.
+  const std::size_t n = direct->findings.size();
+  for (std::size_t k = 1; k <= n; ++k) CHECK(editor.probe().find("sim.finding." + std::to_string(k)).has_value());
+  CHECK_FALSE(editor.probe().find("sim.finding." + std::to_string(n + 1)).has_value());
+}
+
+TEST_CASE("simulation: a target out of reach is listed as a finding, as the path module reports it") {
+  // P3 moved 3 m further out: no IRB6400 solution there.
+  const fs::path file = cell_file("unreachable.yaml", "xyz: [1399.5, -250.25, 875.5]", "xyz: [4399.5, -250.25, 875.5]");
+  auto owned = shell_with_paths_open(file);
+  gui::HeadlessShell& shell = *owned;
+  gui::Editor& editor = shell.editor();
+  auto direct = solve_path(editor.document().cell(), the_path(editor), plugins());
+  REQUIRE(direct);
+  REQUIRE_FALSE(direct->complete());
+  REQUIRE_FALSE(direct->findings.empty());
+
+  REQUIRE(shell.click("sim.play"));
+  REQUIRE(shell.frames(2));
+  REQUIRE(editor.simulation().solution.has_value());
+  const PathSolution& shown = *editor.simulation().solution;
+  REQUIRE(shown.findings.size() == direct->findings.size());
+  bool p3_unreachable = false;
+  for (std::size_t k = 0; k < shown.findings.size(); ++k) {
+    CAPTURE(k + 1);
+    // Each finding has its line in the panel.
+    CHECK(editor.probe().find("sim.finding." + std::to_string(k + 1)).has_value());
+    CHECK(shown.findings[k].kind == direct->findings[k].kind);
+    CHECK(shown.findings[k].segment == direct->findings[k].segment);
+    p3_unreachable |= shown.findings[k].kind == FindingKind::unreachable && shown.findings[k].segment == 2 &&
+                      shown.findings[k].severity == Severity::error;
+  }
+  CHECK(p3_unreachable);
+  CHECK_FALSE(editor.probe().find("sim.finding." + std::to_string(shown.findings.size() + 1)).has_value());
+  // The robot stops before the move it cannot make.
+  REQUIRE(shell.frames(int(direct->cycle_time_s * 60) + 10));
+  CHECK(editor.simulation().time_s == doctest::Approx(direct->cycle_time_s));
+  CHECK(editor.simulation().time_s <= direct->targets[2].start_time_s + 1e-9);
+}
