@@ -1,0 +1,237 @@
+// What the renderer's shortcuts may not change, and what transparency must show:
+// back faces are culled only on closed, outward-wound meshes; coarser levels stay
+// within their error bound and leave the picture as it was; transparent objects
+// show what is behind them, in the same way whatever their order in the scene.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+
+#include "render/gl_api.hpp"
+#include "render/image.hpp"
+#include "render/mesh_lod.hpp"
+#include "render/offscreen_render.hpp"
+#include "render/osmesa_context.hpp"
+#include "render/scene_renderer.hpp"
+#include "ukms/io/cell_file.hpp"
+#include "ukms/scene/tessellation.hpp"
+
+using namespace ukms;
+
+namespace {
+
+Registry& plugins() {
+  static Registry registry;
+  static const bool discovered = [] {
+    registry.discover({.directories = {UKMS_PLUGIN_DIR}, .default_locations = false});
+    return true;
+  }();
+  (void)discovered;
+  return registry;
+}
+
+ObjectPtr make(const char* type, std::initializer_list<std::pair<const char*, double>> values) {
+  auto o = plugins().create_object(type);
+  REQUIRE_MESSAGE(o, (o ? "" : o.error().message));
+  for (auto [key, v] : values) REQUIRE((*o)->set(key, v));
+  return std::move(*o);
+}
+
+void add(WorkCell& cell, ObjectPtr o, const std::string& name, const Vector3& at, Colour colour) {
+  o->set_origin(make_pose(at));
+  o->set_colour(colour);
+  REQUIRE(cell.scene.add(std::move(o), name));
+}
+
+/// Renders one frame of `cell` at 320 x 240 with the given options and camera.
+render::Image frame(const WorkCell& cell, const render::DrawOptions& options, const render::Camera& camera,
+                    render::FrameStats* stats = nullptr) {
+  auto gl = render::OsmesaContext::create(320, 240);
+  REQUIRE_MESSAGE(gl, (gl ? "" : gl.error().message));
+  render::SceneRenderer renderer;
+  REQUIRE(renderer.init());
+  render::FrameSettings s;
+  s.width = 320;
+  s.height = 240;
+  s.camera = camera;
+  s.draw = options;
+  const render::FrameStats st = renderer.draw(cell.scene, s);
+  if (stats) *stats = st;
+  glFinish();
+  return render::read_framebuffer(320, 240);
+}
+
+render::Camera fitted(const WorkCell& cell, render::StandardView view) {
+  render::GeometryCache cache;
+  cache.sync(cell.scene);
+  return render::framing_camera(cache.bounds(), view, true, 320, 240);
+}
+
+Mesh box_without_top() {
+  Mesh m;
+  tessellate::box(m, 100, 100, 100);
+  Mesh open;
+  open.positions = m.positions;
+  open.normals = m.normals;
+  for (std::size_t t = 0; t + 2 < m.triangles.size(); t += 3) {
+    bool top = true;
+    for (int k = 0; k < 3; ++k) top = top && m.positions[m.triangles[t + std::size_t(k)] * 3 + 2] > 49;
+    if (!top) open.triangles.insert(open.triangles.end(), m.triangles.begin() + long(t), m.triangles.begin() + long(t) + 3);
+  }
+  REQUIRE(open.triangles.size() == m.triangles.size() - 6);
+  return open;
+}
+
+}  // namespace
+
+TEST_CASE("back faces may be culled only on closed meshes wound outward") {
+  Mesh box, sphere, cylinder, cone;
+  tessellate::box(box, 200, 50, 10);
+  tessellate::sphere(sphere, 80, 24);
+  tessellate::frustum(cylinder, 40, 40, 300, 16);
+  tessellate::frustum(cone, 60, 0, 120, 20);  // a pointed tip: degenerate triangles there
+  CHECK(render::is_closed_outward(box));
+  CHECK(render::is_closed_outward(sphere));
+  CHECK(render::is_closed_outward(cylinder));
+  CHECK(render::is_closed_outward(cone));
+
+  CHECK_FALSE(render::is_closed_outward(box_without_top()));
+  Mesh inside_out = box;
+  for (std::size_t t = 0; t + 2 < inside_out.triangles.size(); t += 3)
+    std::swap(inside_out.triangles[t + 1], inside_out.triangles[t + 2]);
+  CHECK_FALSE(render::is_closed_outward(inside_out));
+  Mesh one_flipped = box;
+  std::swap(one_flipped.triangles[1], one_flipped.triangles[2]);
+  CHECK_FALSE(render::is_closed_outward(one_flipped));
+  CHECK_FALSE(render::is_closed_outward(Mesh{}));
+}
+
+TEST_CASE("a coarser level has fewer triangles and stays within its error bound") {
+  const double r = 100;
+  Mesh sphere;
+  tessellate::sphere(sphere, r, 32);
+  for (int divisions : {8, 4, 2}) {
+    CAPTURE(divisions);
+    const Mesh coarse = render::cluster_vertices(sphere, divisions);
+    REQUIRE(coarse.is_valid());
+    CHECK(coarse.triangle_count() > 0);
+    CHECK(coarse.triangle_count() < sphere.triangle_count() / 2);
+    const double bound = std::sqrt(3.0) * 2 * r / divisions;  // one cell's diagonal
+    for (std::size_t v = 0; v < coarse.vertex_count(); ++v) {
+      const Vector3 p(coarse.positions[v * 3], coarse.positions[v * 3 + 1], coarse.positions[v * 3 + 2]);
+      CHECK(std::abs(p.norm() - r) <= bound);
+      const Vector3 n(coarse.normals[v * 3], coarse.normals[v * 3 + 1], coarse.normals[v * 3 + 2]);
+      CHECK(n.norm() == doctest::Approx(1.0));
+      CHECK(n.dot(p.normalized()) > 0.5);  // normals still point outward
+    }
+  }
+  // A box has nothing to lose: its flat faces keep their own normals.
+  Mesh box;
+  tessellate::box(box, 300, 200, 100);
+  const Mesh coarse_box = render::cluster_vertices(box, 8);
+  CHECK(coarse_box.triangle_count() == box.triangle_count());
+  CHECK(render::is_closed_outward(coarse_box));
+}
+
+TEST_CASE("transparent objects show what is behind them, whatever their order in the scene") {
+  // A red cube behind two blue panels (front view looks along +y).
+  auto cell_with = [&](double alpha, bool far_panel_first) {
+    WorkCell cell;
+    add(cell, make("cube", {{"width", 400}, {"depth", 400}, {"height", 400}}), "red", Vector3(0, 600, 0),
+        {0.9f, 0.1f, 0.1f, 1});
+    const Colour blue{0.1f, 0.2f, 0.9f, float(alpha)}, green{0.1f, 0.8f, 0.2f, float(alpha)};
+    auto panel = [&] { return make("cube", {{"width", 1200}, {"depth", 10}, {"height", 1200}}); };
+    if (far_panel_first) {
+      add(cell, panel(), "far", Vector3(0, 200, 0), green);
+      add(cell, panel(), "near", Vector3(0, 0, 0), blue);
+    } else {
+      add(cell, panel(), "near", Vector3(0, 0, 0), blue);
+      add(cell, panel(), "far", Vector3(0, 200, 0), green);
+    }
+    return cell;
+  };
+  WorkCell seen_through = cell_with(0.4, true);
+  const render::Camera camera = fitted(seen_through, render::StandardView::front);
+  const render::Image a = frame(seen_through, {}, camera);
+  const std::uint8_t* centre = a.pixel(160, 120);
+  CAPTURE(int(centre[0]));
+  CAPTURE(int(centre[1]));
+  CAPTURE(int(centre[2]));
+  CHECK(centre[2] > 70);  // the blue panel over it
+  CHECK(centre[1] > 40);  // the green one between
+
+  // Sorted far to near: the scene's order does not matter.
+  const render::Image b = frame(cell_with(0.4, false), {}, camera);
+  const render::ImageDifference d = render::compare(a, b, 2);
+  CHECK(d.differing_fraction == 0.0);
+
+  // Opaque panels hide the cube.
+  const render::Image opaque = frame(cell_with(1.0, true), {}, camera);
+  const std::uint8_t* hidden = opaque.pixel(160, 120);
+  CHECK(hidden[2] > 120);
+  CHECK(centre[0] > hidden[0] + 15);  // the red cube shows through the transparent panels only
+  CHECK(centre[0] > 35);
+}
+
+TEST_CASE("culling and levels of detail leave the picture as it was") {
+  // 400 mixed solids of the sizes a user places, seen from far (most a few pixels)
+  // and from close (most outside the view).
+  WorkCell cell;
+  const char* types[] = {"cube", "cylinder", "sphere", "cone"};
+  for (int i = 0; i < 400; ++i) {
+    const Vector3 at((i % 20) * 600.0, (i / 20) * 600.0, 150);
+    const Colour c{0.3f + 0.03f * float(i % 20), 0.5f, 0.8f - 0.03f * float(i / 20), 1};
+    switch (i % 4) {
+      case 0: add(cell, make(types[0], {{"width", 300}, {"depth", 200}, {"height", 300}}), "o" + std::to_string(i), at, c); break;
+      case 1: add(cell, make(types[1], {{"radius", 120}, {"height", 300}}), "o" + std::to_string(i), at, c); break;
+      case 2: add(cell, make(types[2], {{"radius", 150}}), "o" + std::to_string(i), at, c); break;
+      default: add(cell, make(types[3], {{"base_radius", 150}, {"top_radius", 0}, {"height", 300}}), "o" + std::to_string(i), at, c);
+    }
+  }
+  const render::DrawOptions all_off{.frustum_culling = false, .levels_of_detail = false, .back_face_culling = false};
+  for (bool close : {false, true}) {
+    CAPTURE(close);
+    render::Camera camera = fitted(cell, render::StandardView::iso);
+    if (close) {
+      camera.set_target(Vector3(3000, 3000, 150));
+      camera.set_distance(2500);
+    }
+    render::FrameStats fast_stats, full_stats;
+    const render::Image fast = frame(cell, {}, camera, &fast_stats);
+    const render::Image full = frame(cell, all_off, camera, &full_stats);
+    CHECK(fast_stats.triangles < full_stats.triangles);
+    if (close) CHECK(fast_stats.objects_culled > 200);
+    const render::ImageDifference d = render::compare(fast, full, 48);
+    MESSAGE("triangles " << fast_stats.triangles << " of " << full_stats.triangles << "; pixels off by more than 48: "
+                         << d.differing_fraction * 100 << " %, mean difference " << d.mean_abs);
+    CHECK(d.differing_fraction < 0.003);
+    CHECK(d.mean_abs < 0.5);
+  }
+}
+
+TEST_CASE("the draw list is rebuilt only when the view or the cell changed") {
+  WorkCell cell;
+  add(cell, make("cube", {{"width", 300}, {"depth", 300}, {"height", 300}}), "a", Vector3(0, 0, 0), {0.8f, 0.3f, 0.2f, 1});
+  add(cell, make("sphere", {{"radius", 200}}), "b", Vector3(800, 0, 0), {0.2f, 0.3f, 0.8f, 1});
+  auto gl = render::OsmesaContext::create(160, 120);
+  REQUIRE(gl);
+  render::SceneRenderer renderer;
+  REQUIRE(renderer.init());
+  render::FrameSettings s;
+  s.width = 160;
+  s.height = 120;
+  renderer.sync(cell.scene);
+  s.camera = render::framing_camera(renderer.cache().bounds(), render::StandardView::iso, true, 160, 120);
+  CHECK(renderer.draw(cell.scene, s).draw_list_rebuilt);
+  CHECK_FALSE(renderer.draw(cell.scene, s).draw_list_rebuilt);
+  // Move one object: rebuilt.
+  Object3D& a = cell.scene.object(*cell.scene.find("a"));
+  a.set_origin(make_pose(Vector3(0, 0, 100)));
+  CHECK(renderer.draw(cell.scene, s).draw_list_rebuilt);
+  CHECK_FALSE(renderer.draw(cell.scene, s).draw_list_rebuilt);
+  // Orbit: rebuilt.
+  s.camera.orbit(0.1, 0);
+  const render::FrameStats after_orbit = renderer.draw(cell.scene, s);
+  CHECK(after_orbit.draw_list_rebuilt);
+  CHECK(after_orbit.objects_drawn == 2);
+}
