@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "ukms/math/fast_atan2.hpp"
 #include "ukms/solve/ik_result.hpp"
@@ -36,6 +37,10 @@ namespace {
 // sign of s5 that gives W = +1 follows from m31 (or m32); W = -1 is the flip
 // (theta4 + pi, -theta5, theta6 + pi), which costs no trigonometry.
 
+// The stages below are used by both solve() and solve_nearest(); inlined into each, as one
+// function they would be (a call per stage costs ~10 % of a solve in spills).
+#define UKMS_GPF_INLINE inline __attribute__((always_inline))
+
 constexpr double kTwoPi = 2.0 * kPi;
 // |sin theta5| below which theta4 is numerically undetermined: theta4 = the seed's.
 // The pose error of that choice is below 4e-10 rad.
@@ -56,6 +61,15 @@ double to_joint(double theta, double offset) {
   if (q > kPi) q -= kTwoPi;
   if (q > kPi) q -= kTwoPi;
   if (q <= -kPi) q += kTwoPi;
+  if (q <= -kPi) q += kTwoPi;
+  return q;
+}
+
+// The same for theta in [-pi, pi] (from atan2 or flip): theta - offset is within 2 pi of
+// (-pi, pi], so one correction each way suffices (and gives the same value).
+double to_joint_near(double theta, double offset) {
+  double q = theta - offset;
+  if (q > kPi) q -= kTwoPi;
   if (q <= -kPi) q += kTwoPi;
   return q;
 }
@@ -83,7 +97,7 @@ double completing_theta6(const GpfModel& m, const Matrix3& M, double t4, double 
 
 // The two wrist solutions of one arm solution: out[0] has W = +1, out[1] W = -1.
 // Returns the singularity flags.
-std::uint32_t solve_wrist(const GpfModel& m, const Matrix3& base_R_wrist, double c1, double s1,
+UKMS_GPF_INLINE std::uint32_t solve_wrist(const GpfModel& m, const Matrix3& base_R_wrist, double c1, double s1,
                           double c23, double s23, const GpfSeed& seed, WristAngles out[2]) {
   const Vector3 x3(c1 * c23, s1 * c23, m.k1 * s23);
   const double k123 = m.k1 * m.k2 * m.k3, k23 = m.k2 * m.k3;
@@ -131,18 +145,39 @@ std::uint32_t solve_wrist(const GpfModel& m, const Matrix3& base_R_wrist, double
 
 int thesis_index(int a, int e, int w) { return (w < 0 ? 4 : 0) + (a < 0 ? 2 : 0) + (e < 0 ? 1 : 0); }
 
-}  // namespace
+// The stages of the solution, shared by the full solve and the nearest search so that both
+// produce bit-identical joint values for the same branch.
 
-void solve(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& seed, double reach_tolerance_mm,
-           GpfSolutions& out) {
-  out = GpfSolutions{};
-  if (!std::isfinite(base_T_tool.matrix().topRows<3>().sum())) return;
-  const double tol = std::max(0.0, reach_tolerance_mm);
-  const Pose base_T_wrist = base_T_tool * m.tool_T_wrist;
-  const Matrix3 R = base_T_wrist.linear();
-  const Vector3 wc = base_T_wrist.translation();
+// What every branch needs from the target: the wrist rotation and centre in the base.
+struct Target {
+  Matrix3 R;
+  Vector3 wc;
+};
 
-  // Joint 1.
+// false for a non-finite pose. base_T_wrist = base_T_tool * tool_T_wrist, written as the
+// two products it needs (Eigen's Isometry product also builds the bottom row).
+UKMS_GPF_INLINE bool prepare(const GpfModel& m, const Pose& base_T_tool, Target& t) {
+  if (!std::isfinite(base_T_tool.matrix().topRows<3>().sum())) return false;
+  const Matrix3 tool_R = base_T_tool.linear();
+  t.R.noalias() = tool_R * m.tool_T_wrist.linear();
+  t.wc.noalias() = tool_R * m.tool_T_wrist.translation();
+  t.wc += base_T_tool.translation();
+  return true;
+}
+
+// Joint 1 for both arm branches (index 0: A = +1), and what the arm plane needs.
+struct Shoulder {
+  double r = 0;  // wrist centre's distance from the joint-1 axis in the arm plane
+  double Y = 0;  // its height over joint 2 in frame 1: K1 (z - d1)
+  double t1[2] = {0, 0}, c1[2] = {1, -1}, s1[2] = {0, 0};
+  std::uint32_t flags = 0;
+};
+
+// false (both branches marked inside_shoulder in `out`) when the wrist centre is nearer
+// the joint-1 axis than the shoulder offset allows. One atan2 without an offset (the
+// other branch is theta1 + pi), two with one.
+UKMS_GPF_INLINE bool solve_shoulder(const GpfModel& m, const Vector3& wc, const GpfSeed& seed, double tol, Shoulder& sh,
+                    GpfSolutions& out) {
   const double D = m.shoulder_offset;
   const double rxy2 = wc.x() * wc.x() + wc.y() * wc.y();
   double r2 = rxy2 - D * D;
@@ -153,103 +188,278 @@ void solve(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& seed, doub
         out.limit[a] = ReachLimit::inside_shoulder;
         out.out_of_reach_mm[a] = gap;
       }
-      return;
+      return false;
     }
     r2 = 0.0;
   }
-  const double r = std::sqrt(r2);
-  const std::uint32_t shoulder_flag = r < kSingularFlag * m.scale ? kShoulderSingular : 0u;
-  double t1[2], c1[2], s1[2];
+  sh.r = std::sqrt(r2);
+  sh.Y = m.k1 * (wc.z() - m.d1);
+  sh.flags = sh.r < kSingularFlag * m.scale ? kShoulderSingular : 0u;
   if (rxy2 <= square(kShoulderFree * m.scale)) {
     // Wrist centre on the joint-1 axis (so D ~ 0): theta1 is free; keep the seed's.
-    t1[0] = wrap_angle(m.theta_offset[0] + seed.q1);
-    c1[0] = std::cos(t1[0]);
-    s1[0] = std::sin(t1[0]);
-    t1[1] = flip(t1[0]);
-    c1[1] = -c1[0];
-    s1[1] = -s1[0];
-  } else {
-    const double inv = 1.0 / rxy2;
-    const int branches = D == 0.0 ? 1 : 2;  // without an offset, branch A = -1 is theta1 + pi
-    for (int a = 0; a < branches; ++a) {
-      const double mm = (a == 0 ? 1.0 : -1.0) * m.k1 * r, nn = -m.k1 * D;
-      c1[a] = (wc.x() * mm + wc.y() * nn) * inv;
-      s1[a] = (wc.y() * mm - wc.x() * nn) * inv;
-      t1[a] = fast_atan2(s1[a], c1[a]);
-    }
-    if (branches == 1) {
-      t1[1] = flip(t1[0]);
-      c1[1] = -c1[0];
-      s1[1] = -s1[0];
-    }
+    sh.t1[0] = wrap_angle(m.theta_offset[0] + seed.q1);
+    sh.c1[0] = std::cos(sh.t1[0]);
+    sh.s1[0] = std::sin(sh.t1[0]);
+    sh.t1[1] = flip(sh.t1[0]);
+    sh.c1[1] = -sh.c1[0];
+    sh.s1[1] = -sh.s1[0];
+    return true;
   }
+  const double inv = 1.0 / rxy2;
+  const int branches = D == 0.0 ? 1 : 2;  // without an offset, branch A = -1 is theta1 + pi
+  for (int a = 0; a < branches; ++a) {
+    const double mm = (a == 0 ? 1.0 : -1.0) * m.k1 * sh.r, nn = -m.k1 * D;
+    sh.c1[a] = (wc.x() * mm + wc.y() * nn) * inv;
+    sh.s1[a] = (wc.y() * mm - wc.x() * nn) * inv;
+    sh.t1[a] = fast_atan2(sh.s1[a], sh.c1[a]);
+  }
+  if (branches == 1) {
+    sh.t1[1] = flip(sh.t1[0]);
+    sh.c1[1] = -sh.c1[0];
+    sh.s1[1] = -sh.s1[0];
+  }
+  return true;
+}
 
-  // Joints 2 and 3 in the arm plane.
-  const double Y = m.k1 * (wc.z() - m.d1);
-  const double L = m.forearm, L2 = m.forearm_sq;
+// One arm branch in the arm plane: what its two elbows share.
+struct ArmPlane {
+  double X = 0, rho2 = 0;
+  double kappa = 0, w = 0, P = 0;
+  double gamma = 0, psi = 0, beta = 0;
+  std::uint32_t flags = 0;
+};
+
+// Reach of arm branch a (no trigonometry): false, with out.limit[a] set, when the wrist
+// centre is beyond the stretched or inside the folded arm by more than `tol`.
+UKMS_GPF_INLINE bool arm_reaches(const GpfModel& m, const Shoulder& sh, int a, double tol, ArmPlane& p, GpfSolutions& out) {
+  const double L = m.forearm;
   const double reach_max = std::abs(m.a2) + L, reach_min = std::abs(std::abs(m.a2) - L);
-  for (int a = 0; a < 2; ++a) {
-    const int A = a == 0 ? 1 : -1;
-    const double X = A * m.k1 * r - m.a1;
-    const double rho2 = X * X + Y * Y;
-    if (rho2 > square(reach_max + tol)) {
-      out.limit[a] = ReachLimit::too_far;
-      out.out_of_reach_mm[a] = std::sqrt(rho2) - reach_max;
-      continue;
-    }
-    if (reach_min > tol && rho2 < square(reach_min - tol)) {
-      out.limit[a] = ReachLimit::too_near;
-      out.out_of_reach_mm[a] = reach_min - std::sqrt(rho2);
-      continue;
-    }
-    const double kappa = std::clamp((rho2 - m.a2 * m.a2 - L2) / (2.0 * m.a2), -L, L);
-    const double w = std::sqrt(std::max(0.0, L2 - kappa * kappa));
-    const double P = m.a2 + kappa;
-    const double gamma = fast_atan2(w, kappa);  // theta3 = phi +- gamma
-    const double psi = fast_atan2(Y, X);
-    const double beta = fast_atan2(w, P);       // atan2(K2 v, P) = +-beta
-    std::uint32_t arm_flags = shoulder_flag | (w < kSingularFlag * L ? kElbowSingular : 0u);
+  p.X = (a == 0 ? 1.0 : -1.0) * m.k1 * sh.r - m.a1;
+  p.rho2 = p.X * p.X + sh.Y * sh.Y;
+  if (p.rho2 > square(reach_max + tol)) {
+    out.limit[a] = ReachLimit::too_far;
+    out.out_of_reach_mm[a] = std::sqrt(p.rho2) - reach_max;
+    return false;
+  }
+  if (reach_min > tol && p.rho2 < square(reach_min - tol)) {
+    out.limit[a] = ReachLimit::too_near;
+    out.out_of_reach_mm[a] = reach_min - std::sqrt(p.rho2);
+    return false;
+  }
+  return true;
+}
 
+// The three angles both elbows of a reaching arm branch share: theta3 = phi +- gamma,
+// theta2 = psi -+ beta.
+UKMS_GPF_INLINE void solve_arm_angles(const GpfModel& m, const Shoulder& sh, ArmPlane& p) {
+  const double L = m.forearm, L2 = m.forearm_sq;
+  p.kappa = std::clamp((p.rho2 - m.a2 * m.a2 - L2) / (2.0 * m.a2), -L, L);
+  p.w = std::sqrt(std::max(0.0, L2 - p.kappa * p.kappa));
+  p.P = m.a2 + p.kappa;
+  p.gamma = fast_atan2(p.w, p.kappa);
+  p.psi = fast_atan2(sh.Y, p.X);
+  p.beta = fast_atan2(p.w, p.P);  // atan2(K2 v, P) = +-beta
+  p.flags = sh.flags | (p.w < kSingularFlag * L ? kElbowSingular : 0u);
+}
+
+// Joints 2 and 3 of one elbow, and cos/sin of theta2 + K2 theta3 for the wrist, from
+// the arm plane's products (no trigonometry).
+struct Elbow {
+  double t2 = 0, t3 = 0, c23 = 1, s23 = 0;
+  std::uint32_t flags = 0;
+};
+
+UKMS_GPF_INLINE Elbow solve_elbow(const GpfModel& m, const Shoulder& sh, const ArmPlane& p, int A, int E) {
+  Elbow el;
+  const double sigma = -A * E * m.k2;  // sign of v
+  const double v = sigma * p.w;
+  el.t3 = m.forearm_angle + sigma * p.gamma;
+  el.t2 = p.psi - m.k2 * sigma * p.beta;
+  const double L2 = m.forearm_sq;
+  const double c3 = (m.a3 * p.kappa - m.k3 * m.d4 * v) / L2;
+  const double s3 = (m.k3 * m.d4 * p.kappa + m.a3 * v) / L2;
+  const double Q = m.k2 * v;
+  const double nc = p.X * p.P + sh.Y * Q, ns = sh.Y * p.P - p.X * Q;
+  const double norm2 = nc * nc + ns * ns;
+  double c2 = 1.0, s2 = 0.0;
+  el.flags = p.flags;
+  if (norm2 > 0.0) {
+    const double inv = 1.0 / std::sqrt(norm2);
+    c2 = nc * inv;
+    s2 = ns * inv;
+  } else {
+    // Wrist centre on joint 2's axis (|a2| = L, folded): theta2 is free; take 0.
+    el.t2 = 0.0;
+    el.flags |= kElbowSingular;
+  }
+  el.c23 = c2 * c3 - m.k2 * s2 * s3;
+  el.s23 = s2 * c3 + m.k2 * c2 * s3;
+  return el;
+}
+
+// The two wrist members of one arm and elbow branch, as joint values, written into
+// `up` (W = +1) and `down` (W = -1).
+UKMS_GPF_INLINE void solve_members(const GpfModel& m, const Target& t, const Shoulder& sh, int a, const Elbow& el,
+                   const GpfSeed& seed, GpfSolution& up, GpfSolution& down) {
+  WristAngles wrist[2];
+  const std::uint32_t flags = el.flags | solve_wrist(m, t.R, sh.c1[a], sh.s1[a], el.c23, el.s23, seed, wrist);
+  const double q1 = to_joint_near(sh.t1[a], m.theta_offset[0]);
+  const double q2 = to_joint(el.t2, m.theta_offset[1]), q3 = to_joint(el.t3, m.theta_offset[2]);
+  GpfSolution* const members[2] = {&up, &down};
+  for (int wi = 0; wi < 2; ++wi) {
+    GpfSolution& s = *members[wi];
+    s.q[0] = q1;
+    s.q[1] = q2;
+    s.q[2] = q3;
+    s.q[3] = to_joint_near(wrist[wi].t4, m.theta_offset[3]);
+    s.q[4] = to_joint_near(wrist[wi].t5, m.theta_offset[4]);
+    s.q[5] = to_joint_near(wrist[wi].t6, m.theta_offset[5]);
+    s.flags = flags;
+    s.valid = true;
+  }
+}
+
+// Marks every entry invalid and clears the reach limits (cheaper than assigning a fresh
+// GpfSolutions: the joint values of invalid entries are never read).
+void reset(GpfSolutions& out) {
+  for (GpfSolution& s : out.solution) {
+    s.valid = false;
+    s.flags = 0;
+  }
+  for (int a = 0; a < 2; ++a) {
+    out.limit[a] = ReachLimit::none;
+    out.out_of_reach_mm[a] = 0.0;
+  }
+  out.count = 0;
+}
+
+// ---- nearest search --------------------------------------------------------------------
+
+// Whole turns removed: the signed difference q - s in [-pi, pi] (s may be any finite angle
+// below 2^50 rad; the 1.5 * 2^52 trick rounds to the nearest integer without libm).
+double turn_free_difference(double q, double s) {
+  constexpr double kRound = 6755399441055744.0, kInvTwoPi = 1.0 / kTwoPi;
+  const double d = q - s;
+  const double k = (d * kInvTwoPi + kRound) - kRound;
+  return d - k * kTwoPi;
+}
+
+// The weighted squared distance of joint i, whole turns removed: a lower bound of what the
+// core's nearest choice measures (it compares some turn of q with the seed).
+double joint_term(const NearestQuery& n, int i, double q) {
+  const double d = turn_free_difference(q, n.seed[i]);
+  return n.weight[i] * d * d;
+}
+
+// b is farther than a by more than rounding can explain (squared distances in, a finite):
+// the core's distances differ from these by the rounding of q + k 2 pi only (~1e-15).
+bool clearly_farther(double b2, double a2) {
+  const double a = std::sqrt(a2);
+  return std::sqrt(b2) > a + 1e-9 * (1.0 + a);
+}
+
+// The turn of q nearest the seed lies within the joint's limits: the core keeps that turn,
+// so its distance is exactly the turn-free one (and the solution is not outside_limits).
+bool nearest_turn_within_limits(const NearestQuery& n, const GpfSolution& s) {
+  for (int i = 0; i < 6; ++i) {
+    const double q = n.seed[i] + turn_free_difference(s.q[i], n.seed[i]);
+    if (!(q >= n.lower[i] && q <= n.upper[i])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void solve(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& seed, double reach_tolerance_mm,
+           GpfSolutions& out) {
+  reset(out);
+  Target t;
+  if (!prepare(m, base_T_tool, t)) return;
+  const double tol = std::max(0.0, reach_tolerance_mm);
+  Shoulder sh;
+  if (!solve_shoulder(m, t.wc, seed, tol, sh, out)) return;
+  for (int a = 0; a < 2; ++a) {
+    ArmPlane p;
+    if (!arm_reaches(m, sh, a, tol, p, out)) continue;
+    solve_arm_angles(m, sh, p);
+    const int A = a == 0 ? 1 : -1;
     for (int e = 0; e < 2; ++e) {
       const int E = e == 0 ? 1 : -1;
-      const double sigma = -A * E * m.k2;  // sign of v
-      const double v = sigma * w;
-      const double t3 = m.forearm_angle + sigma * gamma;
-      double t2 = psi - m.k2 * sigma * beta;
-      const double c3 = (m.a3 * kappa - m.k3 * m.d4 * v) / L2;
-      const double s3 = (m.k3 * m.d4 * kappa + m.a3 * v) / L2;
-      const double Q = m.k2 * v;
-      const double nc = X * P + Y * Q, ns = Y * P - X * Q;
-      const double norm2 = nc * nc + ns * ns;
-      double c2 = 1.0, s2 = 0.0;
-      std::uint32_t flags = arm_flags;
-      if (norm2 > 0.0) {
-        const double inv = 1.0 / std::sqrt(norm2);
-        c2 = nc * inv;
-        s2 = ns * inv;
-      } else {
-        // Wrist centre on joint 2's axis (|a2| = L, folded): theta2 is free; take 0.
-        t2 = 0.0;
-        flags |= kElbowSingular;
-      }
-      const double c23 = c2 * c3 - m.k2 * s2 * s3, s23 = s2 * c3 + m.k2 * c2 * s3;
+      solve_members(m, t, sh, a, solve_elbow(m, sh, p, A, E), seed, out.solution[thesis_index(A, E, 1)],
+                    out.solution[thesis_index(A, E, -1)]);
+      out.count += 2;
+    }
+  }
+}
 
-      WristAngles wrist[2];
-      flags |= solve_wrist(m, R, c1[a], s1[a], c23, s23, seed, wrist);
+bool solve_nearest(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& seed, const NearestQuery& n,
+                   double reach_tolerance_mm, GpfSolutions& out) {
+  reset(out);
+  Target t;
+  if (!prepare(m, base_T_tool, t)) return true;  // no solution, as solve() says
+  const double tol = std::max(0.0, reach_tolerance_mm);
+  Shoulder sh;
+  if (!solve_shoulder(m, t.wc, seed, tol, sh, out)) return true;
+  ArmPlane plane[2];
+  bool reaches[2];
+  for (int a = 0; a < 2; ++a) reaches[a] = arm_reaches(m, sh, a, tol, plane[a], out);
+  if (!reaches[0] && !reaches[1]) return true;
+
+  // Branch and bound over the tree arm -> elbow -> wrist member. A branch's bound is the
+  // distance of the joints it fixes (q1; q1..q3): every solution under it is at least that
+  // far. Branches are opened nearest bound first and skipped once clearly farther than
+  // the best member found; whatever is not chosen (skipped bounds, other members) is the
+  // competition the choice must clearly beat.
+  const double inf = std::numeric_limits<double>::infinity();
+  double arm_bound[2];
+  for (int a = 0; a < 2; ++a)
+    arm_bound[a] = reaches[a] ? joint_term(n, 0, to_joint_near(sh.t1[a], m.theta_offset[0])) : inf;
+  const int first_arm = arm_bound[1] < arm_bound[0] ? 1 : 0;
+  GpfSolution best;
+  int best_index = -1;
+  double best2 = inf, rival2 = inf;
+  for (int a : {first_arm, 1 - first_arm}) {
+    if (!reaches[a]) continue;
+    if (clearly_farther(arm_bound[a], best2)) {
+      rival2 = std::min(rival2, arm_bound[a]);
+      continue;
+    }
+    ArmPlane& p = plane[a];
+    solve_arm_angles(m, sh, p);
+    const int A = a == 0 ? 1 : -1;
+    Elbow elbow[2];
+    double elbow_bound[2];
+    for (int e = 0; e < 2; ++e) {
+      elbow[e] = solve_elbow(m, sh, p, A, e == 0 ? 1 : -1);
+      elbow_bound[e] = arm_bound[a] + joint_term(n, 1, to_joint(elbow[e].t2, m.theta_offset[1])) +
+                       joint_term(n, 2, to_joint(elbow[e].t3, m.theta_offset[2]));
+    }
+    const int first_elbow = elbow_bound[1] < elbow_bound[0] ? 1 : 0;
+    for (int e : {first_elbow, 1 - first_elbow}) {
+      if (clearly_farther(elbow_bound[e], best2)) {
+        rival2 = std::min(rival2, elbow_bound[e]);
+        continue;
+      }
+      GpfSolution members[2];
+      solve_members(m, t, sh, a, elbow[e], seed, members[0], members[1]);
       for (int wi = 0; wi < 2; ++wi) {
-        GpfSolution& s = out.solution[thesis_index(A, E, wi == 0 ? 1 : -1)];
-        s.q[0] = to_joint(t1[a], m.theta_offset[0]);
-        s.q[1] = to_joint(t2, m.theta_offset[1]);
-        s.q[2] = to_joint(t3, m.theta_offset[2]);
-        s.q[3] = to_joint(wrist[wi].t4, m.theta_offset[3]);
-        s.q[4] = to_joint(wrist[wi].t5, m.theta_offset[4]);
-        s.q[5] = to_joint(wrist[wi].t6, m.theta_offset[5]);
-        s.flags = flags;
-        s.valid = true;
-        ++out.count;
+        double d2 = 0.0;
+        for (int i = 0; i < 6; ++i) d2 += joint_term(n, i, members[wi].q[i]);
+        if (d2 < best2) {
+          rival2 = std::min(rival2, best2);
+          best2 = d2;
+          best = members[wi];
+          best_index = thesis_index(A, e == 0 ? 1 : -1, wi == 0 ? 1 : -1);
+        } else {
+          rival2 = std::min(rival2, d2);
+        }
       }
     }
   }
+  if (best_index < 0 || !clearly_farther(rival2, best2) || !nearest_turn_within_limits(n, best)) return false;
+  out.solution[best_index] = best;
+  out.count = 1;
+  return true;
 }
 
 }  // namespace ukms::gpf

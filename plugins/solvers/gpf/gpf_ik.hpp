@@ -16,7 +16,7 @@ namespace ukms::gpf {
 struct GpfSolution {
   double q[6] = {0, 0, 0, 0, 0, 0};
   std::uint32_t flags = 0;
-  bool valid = false;  ///< false: its arm branch cannot reach the wrist centre
+  bool valid = false;  ///< false: its arm branch cannot reach the wrist centre (q then unspecified)
 };
 
 /// Why an arm branch cannot reach.
@@ -54,5 +54,27 @@ inline constexpr double kSingularFlag = 1e-6;
 /// NaN gives no valid solution (callers check inputs first).
 void solve(const GpfModel& model, const Pose& base_T_tool, const GpfSeed& seed,
            double reach_tolerance_mm, GpfSolutions& out);
+
+/// What the nearest solution is measured against, as the core's nearest choice measures it
+/// (IkSolver::solve with IkOptions::Mode::nearest): the seed (joint values, rad, |s| well
+/// below 1e15), the weights of the joint distance (each >= 0) and the joint limits (rad).
+struct NearestQuery {
+  double seed[6] = {0, 0, 0, 0, 0, 0};
+  double weight[6] = {1, 1, 1, 1, 1, 1};
+  double lower[6] = {0, 0, 0, 0, 0, 0};
+  double upper[6] = {0, 0, 0, 0, 0, 0};
+};
+
+/// The one solution the core's nearest choice would pick among the eight of solve(), found
+/// by opening only the branches that can hold it: joint 1 nearest the seed first, then the
+/// elbow, then the wrist; a branch is skipped when the joints it fixes are already farther
+/// from the seed than the best solution found. Returns true when that is proven: `out` then
+/// holds that solution alone (bit-identical to solve()'s entry at the same index), or none
+/// when solve() finds none, with the same reach limits as solve(). Returns false (out
+/// unspecified) when no bound can prove it: two solutions at nearly the same distance (an
+/// elbow or wrist singularity), or the nearest solution's nearest turn outside a joint's
+/// limits (then the core prefers another solution within limits). Call solve() then.
+bool solve_nearest(const GpfModel& model, const Pose& base_T_tool, const GpfSeed& seed,
+                   const NearestQuery& query, double reach_tolerance_mm, GpfSolutions& out);
 
 }  // namespace ukms::gpf

@@ -1,6 +1,7 @@
 // The "gpf" IkSolver: the GPF analytic solution behind the plugin interface. The core
 // wrapper (IkSolver::solve) checks the inputs, recomputes errors, indicators and limit
 // flags and applies the options; this file only turns the raw eight into IkSolutions.
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -31,11 +32,14 @@ std::string describe(ReachLimit limit, double distance) {
   return {};
 }
 
-// Why branches are missing; empty when all eight exist.
+// Why branches are missing; empty when all eight exist. Counts from the reach limits (each
+// reaching arm branch has four solutions), so that the nearest search, which returns one
+// solution, says what the full solve says.
 std::string reach_message(const GpfSolutions& raw) {
   if (raw.limit[0] == ReachLimit::none && raw.limit[1] == ReachLimit::none) return {};
+  const int count = 4 * ((raw.limit[0] == ReachLimit::none ? 1 : 0) + (raw.limit[1] == ReachLimit::none ? 1 : 0));
   const bool same = raw.limit[0] == raw.limit[1] && raw.out_of_reach_mm[0] == raw.out_of_reach_mm[1];
-  if (raw.count == 0 && same) return "target out of reach: " + describe(raw.limit[0], raw.out_of_reach_mm[0]);
+  if (count == 0 && same) return "target out of reach: " + describe(raw.limit[0], raw.out_of_reach_mm[0]);
   std::string msg;
   for (int a = 0; a < 2; ++a) {
     if (raw.limit[a] == ReachLimit::none) continue;
@@ -43,8 +47,25 @@ std::string reach_message(const GpfSolutions& raw) {
     msg += std::string("arm branch A=") + (a == 0 ? "+1" : "-1") + ": " +
            describe(raw.limit[a], raw.out_of_reach_mm[a]);
   }
-  if (raw.count == 0) return "target out of reach: " + msg;
-  return std::to_string(raw.count) + " of 8 solutions; " + msg;
+  if (count == 0) return "target out of reach: " + msg;
+  return std::to_string(count) + " of 8 solutions; " + msg;
+}
+
+// The nearest search's query, or false when the options leave it to the core: no seed,
+// every turn asked for, or weights the distance bounds do not hold for.
+bool nearest_query(const Chain& chain, const IkOptions& options, NearestQuery& query) {
+  if (options.mode != IkOptions::Mode::nearest || !options.seed || options.all_turns) return false;
+  const JointVector& seed = *options.seed;
+  for (int i = 0; i < 6; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const double w = k < options.joint_weights.size() ? options.joint_weights[k] : 1.0;
+    if (!(w >= 0.0 && w < 1e100) || !(std::abs(seed[i]) < 1e6)) return false;
+    query.seed[i] = seed[i];
+    query.weight[i] = w;
+    query.lower[i] = chain.row(i).min;
+    query.upper[i] = chain.row(i).max;
+  }
+  return true;
 }
 
 class GpfSolver final : public IkSolver {
@@ -71,8 +92,13 @@ class GpfSolver final : public IkSolver {
       seed.q1 = (*options.seed)[0];
       seed.q4 = (*options.seed)[3];
     }
+    // Nearest mode (path tracking, every step): open only the branches that can hold the
+    // nearest solution; where that cannot be proven, all eight go to the core's choice.
     GpfSolutions raw;
-    gpf::solve(*model, base_T_tool, seed, options.position_tolerance_mm, raw);
+    NearestQuery query;
+    if (!nearest_query(chain, options, query) ||
+        !gpf::solve_nearest(*model, base_T_tool, seed, query, options.position_tolerance_mm, raw))
+      gpf::solve(*model, base_T_tool, seed, options.position_tolerance_mm, raw);
     result.solutions.reserve(static_cast<std::size_t>(raw.count));
     for (int i = 0; i < 8; ++i) {
       const GpfSolution& g = raw.solution[i];

@@ -15,6 +15,7 @@
 // 50-digit arithmetic; its own error is < 1e-17 relative, far below one ulp. The bases are
 // split into a double and its remainder, so the sum is within ~1 ulp of the true angle.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -58,8 +59,9 @@ inline double fast_atan2(double y, double x) {
   const d::Sector& k = d::kSectors[static_cast<int>(ay > d::kTanPi8 * ax) +
                                    static_cast<int>(ay > d::kTan3Pi8 * ax) + 3 * static_cast<int>(std::signbit(x))];
   const double num = k.num_y * ay + k.num_x * ax;
-  double den = k.den_y * ay + k.den_x * ax;
-  if (den == 0.0) den = 1.0;  // only at (0, 0), where num = 0: u = 0
+  // den > 0 except at (0, 0), where num = 0 too: the smallest double makes u = 0 there and
+  // changes nothing else (every positive double is at least that), in one maxsd.
+  const double den = std::max(k.den_y * ay + k.den_x * ax, std::numeric_limits<double>::denorm_min());
 
   const double u = num / den, z = u * u, z2 = z * z;
   // P(z) = E(z^2) + z O(z^2): two short Horner chains instead of one long one.
