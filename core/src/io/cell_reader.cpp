@@ -182,8 +182,9 @@ class CellReader {
     ObjectPtr object = std::move(*made);
     const bool robot = as_robot(*object) != nullptr;
     std::optional<PoseValue> origin_as_read;
-    const std::vector<PropertyInfo> properties = object->properties();
-    set_properties(*object, properties, fields, what, origin_as_read);
+    set_properties(*object, object->declared_properties(), fields, what, origin_as_read);
+    // Fetched after the sets: a robot whose joint count changed declares anew.
+    const std::vector<PropertyInfo>& properties = object->declared_properties();
 
     std::string kept;
     for (const MapView::Entry& e : fields.entries()) {

@@ -82,7 +82,7 @@ class CellWriter {
       pad(out_, field);
       out_ += "link: " + std::to_string(link) + "\n";
     }
-    for (const PropertyInfo& info : object.properties()) {
+    for (const PropertyInfo& info : object.declared_properties()) {
       if (info.read_only) continue;
       Expected<PropertyValue> value = object.get(info.key);
       if (!value) continue;

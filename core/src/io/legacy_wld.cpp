@@ -266,8 +266,18 @@ class WldImporter {
              int link = kObjectFrame) {
     auto id = cell_.scene.add(std::move(o), std::move(name), parent, link);
     if (!id) throw WldError{at(b) + b.type + ": " + id.error().message};
-    if (!kept.empty()) cell_.kept.nodes[*id] = kept + "}";
+    if (!kept.empty()) cell_.kept.nodes[*id] = check_keepable(b, kept + "}");
     return *id;
+  }
+
+  // Saving re-reads kept text: refuse here, naming the block, what could not be saved.
+  std::string check_keepable(const WldBlock& b, std::string flow) const {
+    try {
+      (void)YAML::Load(flow);
+    } catch (const YAML::Exception& e) {
+      throw WldError{at(b) + b.type + ": its fields cannot be kept as YAML (" + e.msg + ")"};
+    }
+    return flow;
   }
 
   void robot(const WldBlock& b) {
@@ -299,7 +309,11 @@ class WldImporter {
       o = require(b, "robot.dh");
       set(*o, b, required(b, "Joint1"), "dh", dh);
       set(*o, b, required(b, "Joint1"), "base", base);
-      if (!selection.empty()) keep(kept, "wld_selection", "\"" + selection + "\"");
+      if (!selection.empty()) {
+        std::string quoted;  // any bytes the file holds, escaped (found by fuzz-wld: a '"' in it)
+        io_detail::append_text(quoted, selection);
+        keep(kept, "wld_selection", quoted);
+      }
       if (!selection.empty() && registry_.object_type("robot.gpf"))
         warn(b, "Selection <" + selection + "> does not describe these DH rows as a GPF robot; imported as robot.dh");
     }
@@ -419,7 +433,7 @@ class WldImporter {
       io_detail::append_text(yaml, trim(b.fields[i].text));
     }
     yaml += "}}";
-    add(std::make_unique<OpaqueObject>("wld." + b.type, yaml), name, b, {});
+    add(std::make_unique<OpaqueObject>("wld." + b.type, check_keepable(b, yaml)), name, b, {});
     warn(b, "block type '" + b.type + "' is not known; kept as a placeholder named '" + name + "'");
   }
 

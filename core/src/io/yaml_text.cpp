@@ -29,6 +29,9 @@ bool is_plain_safe(std::string_view s) {
     const auto c = static_cast<unsigned char>(s[i]);
     if (c < 0x20 || c == 0x7f) return false;
     if (c == ',' || c == '[' || c == ']' || c == '{' || c == '}') return false;
+    // yaml-cpp 0.7 refuses '?' anywhere in a plain scalar inside a flow collection
+    // ("unknown token"; found by fuzz-wld).
+    if (c == '?') return false;
     if (c == ':' && i + 1 < s.size() && s[i + 1] == ' ') return false;
     if (c == '#' && i > 0 && s[i - 1] == ' ') return false;
   }

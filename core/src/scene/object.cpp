@@ -65,16 +65,35 @@ void Object3D::set_origin(const Pose& parent_T_object) {
   touch();
 }
 
-std::vector<PropertyInfo> Object3D::properties() const {
-  std::vector<PropertyInfo> all = common_properties();
-  for (PropertyInfo& p : do_properties()) all.push_back(std::move(p));
-  return all;
-}
+std::vector<PropertyInfo> Object3D::properties() const { return declared_properties(); }
 
 std::optional<PropertyInfo> Object3D::property(std::string_view key) const {
-  for (PropertyInfo& p : properties())
-    if (p.key == key) return std::move(p);
+  if (const PropertyInfo* p = find_property(key)) return *p;
   return std::nullopt;
+}
+
+const std::vector<PropertyInfo>& Object3D::declared_properties() const {
+  std::lock_guard lock(declared_mutex_);
+  if (!declared_) {
+    static const std::vector<PropertyInfo> common = common_properties();
+    auto all = std::make_shared<std::vector<PropertyInfo>>(common);
+    std::vector<PropertyInfo> own = do_properties();
+    all->reserve(all->size() + own.size());
+    for (PropertyInfo& p : own) all->push_back(std::move(p));
+    declared_ = std::move(all);
+  }
+  return *declared_;
+}
+
+const PropertyInfo* Object3D::find_property(std::string_view key) const {
+  for (const PropertyInfo& p : declared_properties())
+    if (p.key == key) return &p;
+  return nullptr;
+}
+
+void Object3D::declarations_changed() {
+  std::lock_guard lock(declared_mutex_);
+  declared_.reset();
 }
 
 Expected<PropertyValue> Object3D::get(std::string_view key) const {
@@ -82,13 +101,13 @@ Expected<PropertyValue> Object3D::get(std::string_view key) const {
   if (key == "material") return PropertyValue{material_};
   if (key == "visible") return PropertyValue{visible_};
   if (key == "origin") return PropertyValue{origin_value()};
-  if (!property(key)) return Error{"object type '" + std::string(type_id()) +
+  if (!find_property(key)) return Error{"object type '" + std::string(type_id()) +
                                    "' has no property '" + std::string(key) + "'"};
   return do_get(key);
 }
 
 Status Object3D::set(std::string_view key, const PropertyValue& value) {
-  auto info = property(key);
+  const PropertyInfo* info = find_property(key);
   if (!info)
     return Error{"object type '" + std::string(type_id()) + "' has no property '" +
                  std::string(key) + "'"};

@@ -71,6 +71,7 @@ void Robot::set_chain(Chain chain) {
       max_speed_[i] = default_max_speed(chain_->row(i).type);
       max_acceleration_[i] = default_max_acceleration(chain_->row(i).type);
     }
+    declarations_changed();  // the joint lists' declared size is the dof
   }
   touch();
 }

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -45,6 +46,12 @@ class Object3D {
   std::vector<PropertyInfo> properties() const;
   /// The info of one property, or nullopt for an unknown key.
   std::optional<PropertyInfo> property(std::string_view key) const;
+  /// The same list as properties(), without a copy: built from do_properties() on
+  /// first use and again after the type calls declarations_changed(). The reference
+  /// stays valid until then.
+  const std::vector<PropertyInfo>& declared_properties() const;
+  /// The declaration of `key` in declared_properties(), or nullptr for an unknown key.
+  const PropertyInfo* find_property(std::string_view key) const;
   Expected<PropertyValue> get(std::string_view key) const;
   /// Validates (type, range, options) against the declaration, then sets. The error
   /// names the key and the rule broken; nothing changes on error.
@@ -62,6 +69,10 @@ class Object3D {
   Object3D() = default;
   /// Call after a change made outside `set` (e.g. a robot's joints).
   void touch() { ++revision_; }
+  /// Call when do_properties() would now return a different list (e.g. a robot's
+  /// joint count, and so the size of its joint lists, changed). Declarations are
+  /// cached per object: do_properties() runs again only after this call.
+  void declarations_changed();
 
  private:
   virtual std::string_view do_type_id() const = 0;
@@ -77,6 +88,10 @@ class Object3D {
   bool visible_ = true;
   Pose origin_ = Pose::Identity();
   std::uint64_t revision_ = 1;
+  // The declarations, built lazily (the type's virtuals do not dispatch in this
+  // constructor); the mutex makes the first use from concurrent const callers safe.
+  mutable std::mutex declared_mutex_;
+  mutable std::shared_ptr<const std::vector<PropertyInfo>> declared_;
 };
 
 using ObjectPtr = std::unique_ptr<Object3D>;
