@@ -443,8 +443,9 @@ bool solve_nearest(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& se
       GpfSolution members[2];
       solve_members(m, t, sh, a, elbow[e], seed, members[0], members[1]);
       for (int wi = 0; wi < 2; ++wi) {
-        double d2 = 0.0;
-        for (int i = 0; i < 6; ++i) d2 += joint_term(n, i, members[wi].q[i]);
+        // The members share q1..q3, whose terms make up the elbow's bound.
+        double d2 = elbow_bound[e];
+        for (int i = 3; i < 6; ++i) d2 += joint_term(n, i, members[wi].q[i]);
         if (d2 < best2) {
           rival2 = std::min(rival2, best2);
           best2 = d2;

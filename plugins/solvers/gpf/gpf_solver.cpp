@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
+#include <vector>
 #include <string>
 
 #include "gpf_ik.hpp"
@@ -51,6 +53,42 @@ std::string reach_message(const GpfSolutions& raw) {
   return std::to_string(count) + " of 8 solutions; " + msg;
 }
 
+// The model of the chain last solved on this thread, rebuilt when the geometry differs:
+// path tracking solves one chain thousands of times, and building a model (checks, an
+// atan2, six angle wraps, a pose inverse) costs ~1,100 instructions, half a nearest solve.
+// Keyed by what make_gpf_model reads: the DH rows (limits aside) and the tool.
+class ModelCache {
+ public:
+  const Expected<GpfModel>& get(const Chain& chain) {
+    if (!model_ || !same_geometry(chain)) {
+      rows_.assign(chain.rows().begin(), chain.rows().end());
+      tool_ = chain.flange_T_tool();
+      model_ = make_gpf_model(chain);
+    }
+    return *model_;
+  }
+
+ private:
+  bool same_geometry(const Chain& chain) const {
+    if (static_cast<std::size_t>(chain.dof()) != rows_.size()) return false;
+    for (std::size_t i = 0; i < rows_.size(); ++i) {
+      const DhRow& a = chain.row(static_cast<int>(i));
+      const DhRow& b = rows_[i];
+      if (a.type != b.type || a.theta != b.theta || a.d != b.d || a.a != b.a || a.alpha != b.alpha) return false;
+    }
+    return chain.flange_T_tool().matrix() == tool_.matrix();
+  }
+
+  std::vector<DhRow> rows_;
+  Pose tool_ = Pose::Identity();
+  std::optional<Expected<GpfModel>> model_;
+};
+
+const Expected<GpfModel>& model_of(const Chain& chain) {
+  thread_local ModelCache cache;  // per thread: solvers are called from several at once
+  return cache.get(chain);
+}
+
 // The nearest search's query, or false when the options leave it to the core: no seed,
 // every turn asked for, or weights the distance bounds do not hold for.
 bool nearest_query(const Chain& chain, const IkOptions& options, NearestQuery& query) {
@@ -81,7 +119,7 @@ class GpfSolver final : public IkSolver {
 
   IkResult do_solve(const Chain& chain, const Pose& base_T_tool, const IkOptions& options) const override {
     IkResult result;
-    auto model = make_gpf_model(chain);
+    const Expected<GpfModel>& model = model_of(chain);
     if (!model) {
       result.status = IkStatus::unsupported;
       result.message = model.error().message;
