@@ -10,6 +10,7 @@
 #include "ukms/io/cell_file.hpp"
 #include "ukms/io/opaque_object.hpp"
 #include "ukms/scene/robot.hpp"
+#include "yaml_source.hpp"
 #include "yaml_text.hpp"
 
 namespace ukms {
@@ -57,6 +58,7 @@ class CellReader {
       : source_(source), registry_(registry), warnings_(warnings) {}
 
   WorkCell read(std::string_view text) {
+    text_ = text;
     YAML::Node root;
     try {
       root = YAML::Load(std::string(text));
@@ -148,10 +150,22 @@ class CellReader {
     if (list.IsNull()) return;
     if (!list.IsSequence()) fail(list, "'objects' and 'children' are lists of objects");
     if (depth >= kMaxNesting) fail(list, "objects nested deeper than " + std::to_string(kMaxNesting) + " levels");
-    for (const YAML::Node& entry : list) read_object(entry, parent, parent_name, depth);
+    // The items' source text, found when the first placeholder of this list needs it.
+    std::optional<std::vector<std::optional<io_detail::SourceItem>>> texts;
+    auto source_of = [&](std::size_t index) -> std::optional<io_detail::SourceItem> {
+      if (!texts) texts = io_detail::sequence_item_texts(text_, list);
+      return index < texts->size() ? (*texts)[index] : std::nullopt;
+    };
+    std::size_t index = 0;
+    for (const YAML::Node& entry : list) {
+      read_object(entry, parent, parent_name, depth, [&, i = index] { return source_of(i); });
+      ++index;
+    }
   }
 
-  void read_object(const YAML::Node& entry, NodeId parent, const std::string& parent_name, int depth) {
+  template <class SourceOf>
+  void read_object(const YAML::Node& entry, NodeId parent, const std::string& parent_name, int depth,
+                   const SourceOf& source_of) {
     if (!entry.IsMap()) fail(entry, "an object is a map with at least 'type' and 'name'");
     const MapView fields(entry);
     check_unique_keys(fields);
@@ -174,7 +188,7 @@ class CellReader {
 
     const Registry::ObjectType* info = registry_.object_type(type);
     if (!info) {
-      add_opaque(entry, type, name, parent, link);
+      add_opaque(entry, type, name, parent, link, io_detail::standalone(source_of(), entry));
       return;
     }
     Expected<ObjectPtr> made = registry_.create_object(type);
@@ -251,14 +265,16 @@ class CellReader {
   }
 
   void add_opaque(const YAML::Node& entry, const std::string& type, const std::string& name,
-                  NodeId parent, int link) {
+                  NodeId parent, int link, std::optional<io_detail::SourceItem> source) {
     std::string text = to_flow(entry);
     try {
       (void)YAML::Load(text);
     } catch (const YAML::Exception&) {
       fail(entry, "object '" + name + "' of type '" + type + "' (no plugin loaded) uses YAML this build cannot keep");
     }
-    auto object = std::make_unique<OpaqueObject>(type, std::move(text));
+    auto object = source ? std::make_unique<OpaqueObject>(type, std::move(text),
+                                                          OpaqueObject::SourceText{std::move(source->text), source->column, name})
+                         : std::make_unique<OpaqueObject>(type, std::move(text));
     if (const YAML::Node o = entry["origin"]) {
       PropertyInfo origin{.key = "origin", .type = PropertyType::pose};
       PropertyValue v;
@@ -414,6 +430,7 @@ class CellReader {
   }
 
   std::string_view source_;
+  std::string_view text_;  // the document, for the source text of placeholders
   const Registry& registry_;
   std::vector<std::string>* warnings_;
   WorkCell cell_;

@@ -7,6 +7,7 @@
 #include "ukms/io/cell_file.hpp"
 #include "ukms/io/opaque_object.hpp"
 #include "ukms/scene/robot.hpp"
+#include "yaml_source.hpp"
 #include "yaml_text.hpp"
 
 namespace ukms {
@@ -119,10 +120,17 @@ class CellWriter {
     return current;
   }
 
-  // The entry exactly as loaded, but with the node's current name, so renaming a
-  // placeholder in the shell is saved. Children of the placeholder (in the scene:
-  // attached later in the shell) follow its kept ones.
+  // The entry as the file wrote it, byte for byte. Once the placeholder was renamed
+  // or got children in the shell: the entry's data with the node's current name,
+  // the scene's children after its kept ones.
   void write_opaque(NodeId id, const OpaqueObject& opaque, int indent) {
+    const auto& source = opaque.source_text();
+    if (source && source->name == scene_.name(id) && scene_.children(id).empty()) {
+      pad(out_, indent);
+      io_detail::append_item_at(out_, {source->text, source->column}, indent);
+      out_ += '\n';
+      return;
+    }
     const YAML::Node entry = YAML::Load(opaque.yaml());
     const int field = indent + 2;
     bool first = true;

@@ -199,7 +199,7 @@ future_section: [1, 2, 3]
   CHECK(cell.view.view == "top");
 
   const std::string saved = work_cell_to_yaml(cell);
-  for (const char* kept : {"robot.scara4", "l1: 325", "\"quoted\": \"001\"", "!custom \"tagged\"", "S1",
+  for (const char* kept : {"robot.scara4", "l1: 325", "\"quoted\": \"001\"", "weird: !custom tagged", "S1",
                            "colour_scheme: {name: \"RAL 7035\", gloss: 0.3}", "weave: {amplitude: 2}",
                            "ext_axis: 7", "fov: 40", "future_section: [1, 2, 3]"}) {
     CAPTURE(kept);

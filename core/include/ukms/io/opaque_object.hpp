@@ -4,6 +4,7 @@
 // entry back unchanged. It has no geometry and no editable properties; the shell
 // shows it by name and type so the user knows which plugin is missing.
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -13,11 +14,25 @@ namespace ukms {
 
 class OpaqueObject final : public Object3D {
  public:
+  /// The entry exactly as the file wrote it, comments and layout included: `text`
+  /// runs from the entry's '-' through its last line (no final newline), `column` is
+  /// the column of that '-', `name` the entry's name. Saving writes it back
+  /// unchanged (moved sideways if the entry's depth changed) while the placeholder
+  /// keeps that name and has no children added in the scene; else from yaml().
+  struct SourceText {
+    std::string text;
+    int column = 0;
+    std::string name;
+  };
+
   /// `type_id`: the type the file names; `yaml`: the whole entry as a YAML flow map.
   OpaqueObject(std::string type_id, std::string yaml);
+  OpaqueObject(std::string type_id, std::string yaml, SourceText source);
 
   /// The entry as loaded (flow map text), children included.
   const std::string& yaml() const { return yaml_; }
+  /// The entry's text in the file, when it could be isolated (see SourceText).
+  const std::optional<SourceText>& source_text() const { return source_; }
 
  private:
   std::string_view do_type_id() const override { return type_id_; }
@@ -28,6 +43,7 @@ class OpaqueObject final : public Object3D {
 
   std::string type_id_;
   std::string yaml_;
+  std::optional<SourceText> source_;
 };
 
 /// The placeholder a node holds, or nullptr.
