@@ -12,6 +12,7 @@ add_library(ukms-render STATIC
   geometry_cache.cpp
   image.cpp
   mesh_lod.cpp
+  silhouette.cpp
   overlay.cpp
   scene_renderer.cpp
   shader_program.cpp)

@@ -31,7 +31,7 @@ void append(std::vector<std::uint32_t>& out, const std::vector<std::uint32_t>& b
 void build_draw_list(const GeometryCache& cache, const Camera& camera, double aspect, int height,
                      const DrawOptions& options, std::optional<NodeId> skip, DrawList& out) {
   out.indices.clear();
-  out.closed_count = out.open_count = out.transparent_count = 0;
+  out.closed = out.open = out.small_closed = out.small_open = out.transparent = DrawRange{};
   out.objects_drawn = out.objects_culled = 0;
   const Eigen::Matrix4d projection = camera.projection_matrix(aspect);
   const auto planes = frustum_planes(projection * camera.view_matrix());
@@ -44,6 +44,7 @@ void build_draw_list(const GeometryCache& cache, const Camera& camera, double as
     const ObjectSlot* slot;
     int level;
     double depth;
+    bool small;
   };
   std::vector<Chosen> chosen;
   chosen.reserve(cache.slots().size());
@@ -64,33 +65,38 @@ void build_draw_list(const GeometryCache& cache, const Camera& camera, double as
       }
     }
     const double depth = (centre - eye).dot(forward);
+    // The nearest point of the bounding sphere sets the scale (0: the eye is inside).
+    const double nearest = depth - radius;
+    const double px_per_mm = camera.perspective() ? (nearest > 0 ? pixel_scale / nearest : 0.0) : pixel_scale;
     int level = 0;
-    if (options.levels_of_detail && s.level_count > 1) {
-      // The nearest point of the bounding sphere sets the scale.
-      const double nearest = depth - radius;
-      const double px_per_mm = camera.perspective() ? (nearest > 0 ? pixel_scale / nearest : 0.0) : pixel_scale;
-      if (px_per_mm > 0)
-        while (level + 1 < s.level_count && s.levels[level + 1].error_mm * px_per_mm <= options.max_error_px) ++level;
-    }
-    chosen.push_back({&s, level, depth});
+    if (options.levels_of_detail && px_per_mm > 0)
+      while (level + 1 < s.level_count && s.levels[level + 1].error_mm * px_per_mm <= options.max_error_px) ++level;
+    const bool small = px_per_mm > 0 && 2 * radius * px_per_mm < options.per_vertex_lighting_below_px;
+    chosen.push_back({&s, level, depth, small});
     ++out.objects_drawn;
   }
 
-  // Closed opaque first, then open opaque, then transparent far to near.
+  // Opaque per pixel (closed, open), opaque per vertex (closed, open), transparent.
   auto closed = [&](const Chosen& c) { return options.back_face_culling && c.slot->levels[c.level].closed; };
-  for (const Chosen& c : chosen)
-    if (!c.slot->transparent && closed(c)) append(out.indices, batch, c.slot->levels[c.level]);
-  out.closed_count = std::uint32_t(out.indices.size());
-  for (const Chosen& c : chosen)
-    if (!c.slot->transparent && !closed(c)) append(out.indices, batch, c.slot->levels[c.level]);
-  out.open_count = std::uint32_t(out.indices.size()) - out.closed_count;
+  auto gather = [&](DrawRange& range, bool small, bool want_closed) {
+    range.first = std::uint32_t(out.indices.size());
+    for (const Chosen& c : chosen)
+      if (!c.slot->transparent && c.small == small && closed(c) == want_closed)
+        append(out.indices, batch, c.slot->levels[c.level]);
+    range.count = std::uint32_t(out.indices.size()) - range.first;
+  };
+  gather(out.closed, false, true);
+  gather(out.open, false, false);
+  gather(out.small_closed, true, true);
+  gather(out.small_open, true, false);
   std::vector<Chosen> transparent;
   for (const Chosen& c : chosen)
     if (c.slot->transparent) transparent.push_back(c);
   std::stable_sort(transparent.begin(), transparent.end(),
                    [](const Chosen& a, const Chosen& b) { return a.depth > b.depth; });
+  out.transparent.first = std::uint32_t(out.indices.size());
   for (const Chosen& c : transparent) append(out.indices, batch, c.slot->levels[c.level]);
-  out.transparent_count = std::uint32_t(out.indices.size()) - out.closed_count - out.open_count;
+  out.transparent.count = std::uint32_t(out.indices.size()) - out.transparent.first;
 }
 
 }  // namespace ukms::render

@@ -2,7 +2,8 @@
 // What one frame draws of the geometry cache, GL-free: the objects inside the view
 // frustum, each at the coarsest level of detail whose error stays under a pixel,
 // grouped so the renderer needs three draw calls: closed opaque objects (back faces
-// culled), open opaque ones (both faces) and transparent ones, sorted back to front.
+// culled), open opaque ones (both faces) and transparent ones, sorted back to front;
+// small opaque objects get two more calls with a cheaper, per-vertex lighting.
 
 #include <cstdint>
 #include <optional>
@@ -19,13 +20,23 @@ struct DrawOptions {
   bool back_face_culling = true;  ///< for closed, outward-wound meshes only
   /// Largest surface error a coarser level may show, in pixels of the viewport.
   float max_error_px = 1.0f;
+  /// Opaque objects smaller than this on screen (bounding sphere diameter, pixels)
+  /// are lit per vertex, not per pixel: the same picture at that size, cheaper to
+  /// rasterise. 0: every object per pixel.
+  float per_vertex_lighting_below_px = 24.0f;
   bool operator==(const DrawOptions&) const = default;
 };
 
+/// A run of the draw list's indices drawn with one call.
+struct DrawRange {
+  std::uint32_t first = 0, count = 0;  ///< indices
+};
+
 struct DrawList {
-  /// Batch indices: [closed opaque][open opaque][transparent, far to near].
+  /// Batch indices, in this order: opaque lit per pixel (closed, then open), opaque
+  /// lit per vertex (closed, then open), transparent far to near.
   std::vector<std::uint32_t> indices;
-  std::uint32_t closed_count = 0, open_count = 0, transparent_count = 0;  ///< indices
+  DrawRange closed, open, small_closed, small_open, transparent;
   std::size_t objects_drawn = 0, objects_culled = 0;
   std::size_t triangles() const { return indices.size() / 3; }
 };

@@ -30,6 +30,7 @@ bool visible_with_ancestors(const Scene& scene, NodeId n) {
 
 void GeometryCache::clear() {
   ++change_count_;
+  ++layout_count_;
   meshes_.clear();
   slots_.clear();
   slot_index_.clear();
@@ -43,44 +44,34 @@ const ObjectSlot* GeometryCache::slot(NodeId node) const {
   return it == slot_index_.end() ? nullptr : &slots_[it->second];
 }
 
-std::size_t GeometryCache::CachedMesh::total_vertices() const {
-  std::size_t n = mesh.vertex_count();
-  for (const Mesh& m : coarse) n += m.vertex_count();
-  return n;
-}
-
-std::size_t GeometryCache::CachedMesh::total_indices() const {
-  std::size_t n = mesh.triangles.size();
-  for (const Mesh& m : coarse) n += m.triangles.size();
-  return n;
-}
-
 void GeometryCache::prepare(CachedMesh& c, bool animated) const {
   c.coarse.clear();
   c.coarse_error_mm.clear();
   c.closed.assign(1, !animated && is_closed_outward(c.mesh));
-  if (animated || c.mesh.triangle_count() < 24) return;
-  // Box sides of the mesh: the clustering error bound is one cell's diagonal.
-  float lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
-  for (std::size_t k = 0; k + 2 < c.mesh.positions.size(); k += 3)
-    for (std::size_t a = 0; a < 3; ++a) {
-      const float v = c.mesh.positions[k + a];
-      if (k == 0 || v < lo[a]) lo[a] = v;
-      if (k == 0 || v > hi[a]) hi[a] = v;
+  const auto totals = [&c] {
+    c.total_vertices = c.mesh.vertex_count();
+    c.total_indices = c.mesh.triangles.size();
+    for (const Mesh& m : c.coarse) {
+      c.total_vertices += m.vertex_count();
+      c.total_indices += m.triangles.size();
     }
+  };
+  if (animated || c.mesh.triangle_count() < 24) return totals();
   std::size_t previous = c.mesh.triangle_count();
+  double previous_error = 0;
   for (int divisions : {8, 4, 2}) {
-    Mesh m = cluster_vertices(c.mesh, divisions);
+    double error = 0;
+    Mesh m = cluster_vertices(c.mesh, divisions, &error);
     // Worth keeping only when clearly cheaper than the level before.
     if (m.triangles.empty() || m.triangle_count() * 10 > previous * 6) continue;
-    double diagonal = 0;
-    for (int a = 0; a < 3; ++a) diagonal += std::pow((hi[a] - lo[a]) / divisions, 2);
     previous = m.triangle_count();
+    previous_error = std::max(previous_error, error);  // errors only grow with the level
     c.closed.push_back(is_closed_outward(m));
-    c.coarse_error_mm.push_back(static_cast<float>(std::sqrt(diagonal)));
+    c.coarse_error_mm.push_back(static_cast<float>(previous_error));
     c.coarse.push_back(std::move(m));
     if (int(c.coarse.size()) + 1 >= kMaxLevelsOfDetail) break;
   }
+  totals();
 }
 
 void GeometryCache::write_slot(ObjectSlot& s, const CachedMesh& c, const Colour& colour) {
@@ -143,19 +134,16 @@ CacheUpdate GeometryCache::sync(const Scene& scene) {
   const std::vector<NodeId> order = scene.preorder();
 
   // Pass 1: which nodes draw, their meshes and poses; does the layout still fit?
-  struct Entry {
-    NodeId node;
-    const CachedMesh* mesh;
-    std::uint64_t revision;
-    Eigen::Matrix4d world;
-    bool retessellated;
-  };
-  std::vector<Entry> entries;
+  std::vector<SyncEntry>& entries = entries_;
+  entries.clear();
   entries.reserve(order.size());
+  // Sized before the loop: entries point into it.
+  if (!order.empty()) meshes_.resize(std::max(meshes_.size(), std::size_t(*std::max_element(order.begin(), order.end())) + 1));
   for (NodeId n : order) {
     if (!visible_with_ancestors(scene, n)) continue;
     const Object3D& obj = scene.object(n);
     CachedMesh& cached = meshes_[n];
+    cached.seen_at_sync = sync_count_;
     // Revisions are per object: a replaced object (Scene::replace_object) restarts
     // at 1, so the object's address is part of the key.
     const bool fresh = cached.revision != obj.revision() || cached.object != &obj;
@@ -174,30 +162,31 @@ CacheUpdate GeometryCache::sync(const Scene& scene) {
       ++update.objects_tessellated;
     }
     if (cached.mesh.empty()) continue;
-    entries.push_back({n, &cached, obj.revision(), scene.world_T_node(n).matrix(), fresh});
+    entries.push_back({n, &cached, obj.revision(), &scene.world_T_node(n), fresh});
   }
 
   bool layout = entries.size() != slots_.size();
   for (std::size_t i = 0; !layout && i < entries.size(); ++i) {
     const ObjectSlot& s = slots_[i];
     const CachedMesh& m = *entries[i].mesh;
-    layout = s.node != entries[i].node || s.vertex_count != m.total_vertices() ||
-             s.index_span != m.total_indices() || s.line_vertex_count != m.mesh.line_positions.size() / 3;
+    layout = s.node != entries[i].node || s.vertex_count != m.total_vertices ||
+             s.index_span != m.total_indices || s.line_vertex_count != m.mesh.line_positions.size() / 3;
   }
 
   if (layout) {
     update.layout_changed = true;
+    ++layout_count_;
     slots_.clear();
     slot_index_.clear();
     std::uint32_t nv = 0, ni = 0, nl = 0;
-    for (const Entry& e : entries) {
+    for (const SyncEntry& e : entries) {
       ObjectSlot s;
       s.node = e.node;
       s.first_vertex = nv;
-      s.vertex_count = static_cast<std::uint32_t>(e.mesh->total_vertices());
+      s.vertex_count = static_cast<std::uint32_t>(e.mesh->total_vertices);
       s.first_index = ni;
       s.index_count = static_cast<std::uint32_t>(e.mesh->mesh.triangles.size());
-      s.index_span = static_cast<std::uint32_t>(e.mesh->total_indices());
+      s.index_span = static_cast<std::uint32_t>(e.mesh->total_indices);
       s.first_line_vertex = nl;
       s.line_vertex_count = static_cast<std::uint32_t>(e.mesh->mesh.line_positions.size() / 3);
       nv += s.vertex_count;
@@ -215,10 +204,10 @@ CacheUpdate GeometryCache::sync(const Scene& scene) {
   std::size_t changes = layout ? 1 : 0;
   for (std::size_t i = 0; i < entries.size(); ++i) {
     ObjectSlot& s = slots_[i];
-    const Entry& e = entries[i];
-    if (!layout && s.revision == e.revision && s.world_T_object == e.world && !e.retessellated) continue;
+    const SyncEntry& e = entries[i];
+    if (!layout && s.revision == e.revision && s.world_T_object == e.world->matrix() && !e.retessellated) continue;
     s.revision = e.revision;
-    s.world_T_object = e.world;
+    s.world_T_object = e.world->matrix();
     write_slot(s, *e.mesh, scene.object(e.node).colour());
     ++changes;
     s.bounds.setEmpty();
@@ -232,13 +221,9 @@ CacheUpdate GeometryCache::sync(const Scene& scene) {
   }
 
   if (changes > 0) ++change_count_;
-  // Forget meshes of nodes that are gone.
-  if (meshes_.size() > order.size() + 16) {
-    std::unordered_map<NodeId, CachedMesh> kept;
-    for (NodeId n : order)
-      if (auto it = meshes_.find(n); it != meshes_.end()) kept.emplace(n, std::move(it->second));
-    meshes_ = std::move(kept);
-  }
+  // Forget the meshes of nodes that are gone (or hidden).
+  for (CachedMesh& m : meshes_)
+    if (m.seen_at_sync != sync_count_ && m.object) m = CachedMesh{};
   return update;
 }
 

@@ -104,6 +104,8 @@ class GeometryCache {
   /// Bumped by every sync() that changed a slot or the layout: draw lists built
   /// from an older value are stale.
   std::uint64_t change_count() const { return change_count_; }
+  /// Bumped when slots were laid out again (sizes changed) or the cache cleared.
+  std::uint64_t layout_count() const { return layout_count_; }
 
   /// World bounds of everything drawn (empty when nothing is).
   Eigen::AlignedBox3d bounds() const;
@@ -119,21 +121,31 @@ class GeometryCache {
     std::vector<float> coarse_error_mm;
     std::vector<bool> closed;       ///< per level, the full mesh first
     std::uint64_t changed_at_sync = ~std::uint64_t(0);  ///< the sync() that last brought new triangles
-    std::size_t total_vertices() const;
-    std::size_t total_indices() const;
+    std::uint64_t seen_at_sync = 0;
+    std::size_t total_vertices = 0, total_indices = 0;  ///< every level
+  };
+  /// A drawn node in one sync(): its mesh and where the scene keeps its world pose.
+  struct SyncEntry {
+    NodeId node;
+    const CachedMesh* mesh;
+    std::uint64_t revision;
+    const Pose* world;
+    bool retessellated;
   };
   /// Levels of detail and closedness; `animated`: the triangles change every frame
   /// (a moving robot), so only the full mesh is kept, drawn without culling.
   void prepare(CachedMesh& cached, bool animated) const;
   void write_slot(ObjectSlot& slot, const CachedMesh& mesh, const Colour& colour);
 
-  std::unordered_map<NodeId, CachedMesh> meshes_;
+  std::vector<CachedMesh> meshes_;  // index: NodeId
+  std::vector<SyncEntry> entries_;  // kept between syncs: no allocation per frame
   std::vector<ObjectSlot> slots_;
   std::unordered_map<NodeId, std::size_t> slot_index_;
   std::vector<MeshVertex> vertices_;
   std::vector<std::uint32_t> indices_;
   std::vector<LineVertex> line_vertices_;
   std::uint64_t change_count_ = 0;
+  std::uint64_t layout_count_ = 0;
   std::uint64_t sync_count_ = 0;
 };
 

@@ -34,8 +34,9 @@ int normal_class(const float* n) {
 
 }  // namespace
 
-Mesh cluster_vertices(const Mesh& mesh, int divisions) {
+Mesh cluster_vertices(const Mesh& mesh, int divisions, double* max_displacement) {
   Mesh out;
+  if (max_displacement) *max_displacement = 0;
   const std::size_t n = mesh.vertex_count();
   if (n == 0 || mesh.triangles.empty() || divisions < 1) return out;
   const Box box = bounds_of(mesh.positions);
@@ -81,6 +82,15 @@ Mesh cluster_vertices(const Mesh& mesh, int divisions) {
     vertex_of[v] = it->second;
     if (nv)
       for (std::size_t a = 0; a < 3; ++a) normal_sum[it->second][a] += nv[a];
+  }
+  if (max_displacement) {
+    double worst = 0;
+    for (std::size_t v = 0; v < n; ++v) {
+      double d2 = 0;
+      for (std::size_t a = 0; a < 3; ++a) d2 += std::pow(double(out.positions[vertex_of[v] * 3 + a]) - mesh.positions[v * 3 + a], 2);
+      worst = std::max(worst, d2);
+    }
+    *max_displacement = std::sqrt(worst);
   }
   for (const auto& s : normal_sum) {
     const double len = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);

@@ -15,9 +15,10 @@ namespace ukms::render {
 /// position (so neighbouring triangles keep sharing corners: no cracks); vertices
 /// of a cell whose normals face different ways stay apart, with their mean normal
 /// (a box keeps its flat faces); triangles with two corners in one cell go. Lines
-/// are not part of it. No vertex moves further than one cell's diagonal, so the
-/// copy is exact to (largest box side / divisions) * sqrt(3) mm.
-Mesh cluster_vertices(const Mesh& mesh, int divisions);
+/// are not part of it. No vertex moves further than one cell's diagonal;
+/// `max_displacement` (optional) receives how far the furthest one did move (mm):
+/// the error a level of detail is chosen by.
+Mesh cluster_vertices(const Mesh& mesh, int divisions, double* max_displacement = nullptr);
 
 /// True when the triangles, with corners welded by position, form closed surfaces
 /// whose every edge is used once in each direction and whose enclosed volume is

@@ -51,6 +51,37 @@ void main() {
 }
 )";
 
+// The same lighting per vertex, for objects a few pixels across: one varying
+// instead of three, a fragment shader that only writes it.
+constexpr const char* kSmallMeshVertex = R"(#version 330 core
+uniform mat4 u_view_proj;
+uniform vec3 u_eye;
+uniform vec3 u_view_dir;
+uniform vec3 u_key_light;
+in vec3 a_position;
+in vec3 a_normal;
+in vec4 a_colour;
+out vec4 v_colour;
+void main() {
+  vec3 n = normalize(a_normal);
+  vec3 v = u_view_dir;
+  if (u_eye != vec3(0.0)) v = normalize(u_eye - a_position);
+  if (dot(n, v) < 0.0) n = -n;
+  vec3 l = normalize(u_key_light);
+  float key = max(dot(n, l), 0.0);
+  float head = max(dot(n, v), 0.0);
+  float spec = pow(max(dot(n, normalize(l + v)), 0.0), 48.0) * 0.22;
+  v_colour = vec4(a_colour.rgb * (0.26 + 0.46 * key + 0.32 * head) + vec3(spec), a_colour.a);
+  gl_Position = u_view_proj * vec4(a_position, 1.0);
+}
+)";
+
+constexpr const char* kSmallMeshFragment = R"(#version 330 core
+in vec4 v_colour;
+out vec4 frag_colour;
+void main() { frag_colour = v_colour; }
+)";
+
 constexpr const char* kLineVertex = R"(#version 330 core
 uniform mat4 u_view_proj;
 in vec3 a_position;
@@ -111,10 +142,11 @@ SceneRenderer::SceneRenderer() = default;
 
 SceneRenderer::~SceneRenderer() {
   if (!initialised()) return;
-  const GLuint buffers[] = {mesh_vbo_, mesh_ebo_, list_ebo_, scene_line_vbo_, overlay_vbo_, markers_vbo_};
-  glDeleteBuffers(6, buffers);
-  const GLuint arrays[] = {mesh_vao_, list_vao_, scene_line_vao_, overlay_vao_, markers_vao_, background_vao_};
-  glDeleteVertexArrays(6, arrays);
+  const GLuint buffers[] = {mesh_vbo_, mesh_ebo_, list_ebo_, outline_ebo_, scene_line_vbo_, overlay_vbo_, markers_vbo_};
+  glDeleteBuffers(7, buffers);
+  const GLuint arrays[] = {mesh_vao_,    list_vao_,   outline_vao_,   scene_line_vao_,
+                           overlay_vao_, markers_vao_, background_vao_};
+  glDeleteVertexArrays(7, arrays);
 }
 
 Status SceneRenderer::init() {
@@ -129,8 +161,12 @@ Status SceneRenderer::init() {
   auto mesh = ShaderProgram::create(kMeshVertex, kMeshFragment,
                                     {{kPosition, "a_position"}, {kNormal, "a_normal"}, {kColour, "a_colour"}});
   if (!mesh) return mesh.error();
+  auto small_mesh = ShaderProgram::create(kSmallMeshVertex, kSmallMeshFragment,
+                                          {{kPosition, "a_position"}, {kNormal, "a_normal"}, {kColour, "a_colour"}});
+  if (!small_mesh) return small_mesh.error();
   auto line = ShaderProgram::create(kLineVertex, kLineFragment, {{kPosition, "a_position"}, {kColour, "a_colour"}});
   if (!line) return line.error();
+  small_mesh_program_ = std::move(*small_mesh);
   auto background = ShaderProgram::create(kBackgroundVertex, kBackgroundFragment, {});
   if (!background) return background.error();
   mesh_program_ = std::move(*mesh);
@@ -140,9 +176,11 @@ Status SceneRenderer::init() {
   glGenBuffers(1, &mesh_vbo_);
   glGenBuffers(1, &mesh_ebo_);
   glGenBuffers(1, &list_ebo_);
-  // Two vertex arrays on the same vertices: the whole batch (the selection) and the
-  // frame's draw list.
-  for (auto [vao, ebo] : {std::pair{&mesh_vao_, mesh_ebo_}, std::pair{&list_vao_, list_ebo_}}) {
+  glGenBuffers(1, &outline_ebo_);
+  // Three vertex arrays on the same vertices: the whole batch (the selection), the
+  // frame's draw list and the selection's outline.
+  for (auto [vao, ebo] : {std::pair{&mesh_vao_, mesh_ebo_}, std::pair{&list_vao_, list_ebo_},
+                          std::pair{&outline_vao_, outline_ebo_}}) {
     glGenVertexArrays(1, vao);
     glBindVertexArray(*vao);
     glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
@@ -285,26 +323,37 @@ FrameStats SceneRenderer::draw(const Scene& scene, const FrameSettings& s) {
   stats.objects_drawn = list_.objects_drawn;
   stats.objects_culled = list_.objects_culled;
   stats.triangles = list_.triangles();
-  glUseProgram(mesh_program_.id());
-  set_matrix(mesh_program_, "u_view_proj", view_proj);
   const Vector3 forward = s.camera.forward();
-  set_vec3(mesh_program_, "u_eye", s.camera.perspective() ? s.camera.eye() : Vector3::Zero());
-  set_vec3(mesh_program_, "u_view_dir", -forward);
-  set_vec3(mesh_program_, "u_key_light", -forward + s.camera.up() * 0.8 - s.camera.right() * 0.5);
+  const Vector3 eye = s.camera.perspective() ? s.camera.eye() : Vector3::Zero();
+  const Vector3 key_light = -forward + s.camera.up() * 0.8 - s.camera.right() * 0.5;
+  for (const ShaderProgram* p : {&small_mesh_program_, &mesh_program_}) {
+    glUseProgram(p->id());
+    set_matrix(*p, "u_view_proj", view_proj);
+    set_vec3(*p, "u_eye", eye);
+    set_vec3(*p, "u_view_dir", -forward);
+    set_vec3(*p, "u_key_light", key_light);
+  }
   glUniform4f(mesh_program_.uniform("u_tint"), 0, 0, 0, 0);
   glBindVertexArray(list_vao_);
-  if (list_.closed_count > 0) {
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    glFrontFace(GL_CCW);
-    glDrawElements(GL_TRIANGLES, GLsizei(list_.closed_count), GL_UNSIGNED_INT, nullptr);
-    glDisable(GL_CULL_FACE);
+  const auto draw_range = [&](const DrawRange& r, bool cull) {
+    if (r.count == 0) return;
+    if (cull) {
+      glEnable(GL_CULL_FACE);
+      glCullFace(GL_BACK);
+      glFrontFace(GL_CCW);
+    }
+    glDrawElements(GL_TRIANGLES, GLsizei(r.count), GL_UNSIGNED_INT,
+                   reinterpret_cast<void*>(std::uintptr_t(r.first) * sizeof(std::uint32_t)));
+    if (cull) glDisable(GL_CULL_FACE);
     ++stats.draw_calls;
-  }
-  if (list_.open_count > 0) {
-    glDrawElements(GL_TRIANGLES, GLsizei(list_.open_count), GL_UNSIGNED_INT,
-                   reinterpret_cast<void*>(std::uintptr_t(list_.closed_count) * sizeof(std::uint32_t)));
-    ++stats.draw_calls;
+  };
+  draw_range(list_.closed, true);
+  draw_range(list_.open, false);
+  if (list_.small_closed.count + list_.small_open.count > 0) {
+    glUseProgram(small_mesh_program_.id());
+    draw_range(list_.small_closed, true);
+    draw_range(list_.small_open, false);
+    glUseProgram(mesh_program_.id());
   }
   const ObjectSlot* selected_slot = s.selected ? cache_.slot(*s.selected) : nullptr;
   if (selected_slot && selected_slot->index_count > 0) {
@@ -331,17 +380,13 @@ FrameStats SceneRenderer::draw(const Scene& scene, const FrameSettings& s) {
 
   // Transparent objects, far to near, blended over what is behind them; they write
   // no depth, so what lies behind a transparent object stays visible through it.
-  if (list_.transparent_count > 0 || (selected_slot && selected_slot->transparent)) {
+  if (list_.transparent.count > 0 || (selected_slot && selected_slot->transparent)) {
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
-    if (list_.transparent_count > 0) {
-      glBindVertexArray(list_vao_);
-      glDrawElements(GL_TRIANGLES, GLsizei(list_.transparent_count), GL_UNSIGNED_INT,
-                     reinterpret_cast<void*>(std::uintptr_t(list_.closed_count + list_.open_count) *
-                                             sizeof(std::uint32_t)));
-      ++stats.draw_calls;
-    }
+    glUseProgram(mesh_program_.id());
+    glBindVertexArray(list_vao_);
+    draw_range(list_.transparent, false);
     if (selected_slot && selected_slot->index_count > 0 && selected_slot->transparent) draw_selected_tinted();
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
@@ -370,19 +415,26 @@ FrameStats SceneRenderer::draw(const Scene& scene, const FrameSettings& s) {
   // edges where the stencil is clear: an outline around the silhouette.
   if (s.selected) {
     if (const ObjectSlot* slot = selected_slot; slot && slot->index_count > 0) {
-      const auto offset = reinterpret_cast<void*>(std::uintptr_t(slot->first_index) * sizeof(std::uint32_t));
       const Colour& c = s.selection_colour;
+      // Only the silhouette's edges: the stencil hides every edge inside it anyway.
+      const OutlineKey key{slot->node, slot->first_index, slot->index_count, slot->first_vertex,
+                           cache_.layout_count()};
+      if (!(key == outline_key_)) {
+        silhouette_.build(cache_.vertices(), cache_.indices(), slot->first_index, slot->index_count);
+        outline_key_ = key;
+      }
+      silhouette_.find(cache_.vertices(), s.camera.eye(), forward, s.camera.perspective(), outline_lines_);
       glUseProgram(mesh_program_.id());
       glEnable(GL_STENCIL_TEST);
-      glBindVertexArray(mesh_vao_);
+      glBindVertexArray(outline_vao_);
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(outline_lines_.size() * sizeof(std::uint32_t)),
+                   outline_lines_.empty() ? nullptr : outline_lines_.data(), GL_STREAM_DRAW);
       glUniform4f(mesh_program_.uniform("u_tint"), c.r, c.g, c.b, 1.0f);
       glStencilFunc(GL_NOTEQUAL, 1, 0xff);
       glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
       glDisable(GL_DEPTH_TEST);
-      glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
       glLineWidth(std::min(3.0f, max_line_width_));
-      glDrawElements(GL_TRIANGLES, GLsizei(slot->index_count), GL_UNSIGNED_INT, offset);
-      glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+      if (!outline_lines_.empty()) glDrawElements(GL_LINES, GLsizei(outline_lines_.size()), GL_UNSIGNED_INT, nullptr);
       glLineWidth(1.0f);
       glDisable(GL_STENCIL_TEST);
       glEnable(GL_DEPTH_TEST);

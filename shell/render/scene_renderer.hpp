@@ -12,6 +12,7 @@
 #include "render/geometry_cache.hpp"
 #include "render/overlay.hpp"
 #include "render/shader_program.hpp"
+#include "render/silhouette.hpp"
 
 namespace ukms::render {
 
@@ -75,10 +76,20 @@ class SceneRenderer {
 
   GeometryCache cache_;
   CacheUpdate pending_;  // synced but not yet uploaded
-  ShaderProgram mesh_program_, line_program_, background_program_;
+  ShaderProgram mesh_program_, small_mesh_program_, line_program_, background_program_;
   unsigned mesh_vao_ = 0, mesh_vbo_ = 0, mesh_ebo_ = 0;
   // The frame's draw list: the same vertices, its own index buffer.
   unsigned list_vao_ = 0, list_ebo_ = 0;
+  // The selection outline: silhouette edges of the selected object.
+  unsigned outline_vao_ = 0, outline_ebo_ = 0;
+  SilhouetteEdges silhouette_;
+  std::vector<std::uint32_t> outline_lines_;
+  struct OutlineKey {
+    NodeId node = kRootNode;
+    std::uint32_t first_index = 0, index_count = 0, first_vertex = 0;
+    std::uint64_t layout = ~std::uint64_t(0);
+    bool operator==(const OutlineKey&) const = default;
+  } outline_key_;
   DrawList list_;
   struct ListKey {
     Eigen::Matrix4d view_proj = Eigen::Matrix4d::Zero();

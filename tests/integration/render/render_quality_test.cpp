@@ -112,14 +112,18 @@ TEST_CASE("a coarser level has fewer triangles and stays within its error bound"
   tessellate::sphere(sphere, r, 32);
   for (int divisions : {8, 4, 2}) {
     CAPTURE(divisions);
-    const Mesh coarse = render::cluster_vertices(sphere, divisions);
+    double moved = -1;
+    const Mesh coarse = render::cluster_vertices(sphere, divisions, &moved);
     REQUIRE(coarse.is_valid());
     CHECK(coarse.triangle_count() > 0);
     CHECK(coarse.triangle_count() < sphere.triangle_count() / 2);
     const double bound = std::sqrt(3.0) * 2 * r / divisions;  // one cell's diagonal
+    CHECK(moved > 0);
+    CHECK(moved <= bound);
     for (std::size_t v = 0; v < coarse.vertex_count(); ++v) {
       const Vector3 p(coarse.positions[v * 3], coarse.positions[v * 3 + 1], coarse.positions[v * 3 + 2]);
-      CHECK(std::abs(p.norm() - r) <= bound);
+      // Every vertex sat on the sphere and moved at most `moved`.
+      CHECK(std::abs(p.norm() - r) <= moved + 1e-3);
       const Vector3 n(coarse.normals[v * 3], coarse.normals[v * 3 + 1], coarse.normals[v * 3 + 2]);
       CHECK(n.norm() == doctest::Approx(1.0));
       CHECK(n.dot(p.normalized()) > 0.5);  // normals still point outward
