@@ -42,6 +42,9 @@ namespace {
 #define UKMS_GPF_INLINE inline __attribute__((always_inline))
 
 constexpr double kTwoPi = 2.0 * kPi;
+// Every atan2 here is ukms::fast_atan2 (no libm call, ~75 instructions, within 2 ulp of
+// std::atan2): 19 per eight-solution solve without a shoulder offset, 20 with one.
+
 // |sin theta5| below which theta4 is numerically undetermined: theta4 = the seed's.
 // The pose error of that choice is below 4e-10 rad.
 constexpr double kWristFree = 1e-10;
