@@ -126,9 +126,10 @@ std::vector<std::optional<SourceItem>> flow_items(std::string_view s, const YAML
     if (open == std::string_view::npos || open >= s.size() || s[open] != '{') continue;
     const std::size_t end = flow_end(s, open);
     if (end == std::string_view::npos) continue;
-    const std::size_t line_begin = s.rfind('\n', open) == std::string_view::npos ? 0 : s.rfind('\n', open) + 1;
-    const int column = static_cast<int>(static_cast<std::size_t>(m.pos) - line_begin) - 2;
-    out.back() = SourceItem{"- " + std::string(s.substr(static_cast<std::size_t>(m.pos), end - static_cast<std::size_t>(m.pos))), column};
+    const auto begin = static_cast<std::size_t>(m.pos);
+    const std::size_t line_begin = s.rfind('\n', begin) == std::string_view::npos ? 0 : s.rfind('\n', begin) + 1;
+    const int column = static_cast<int>(begin - line_begin) - 2;  // where its '-' would be
+    out.back() = SourceItem{"- " + std::string(s.substr(begin, end - begin)), column};
   }
   return out;
 }
