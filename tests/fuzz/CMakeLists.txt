@@ -6,6 +6,8 @@
 #     -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link
 #   cmake --build build-fuzz --target fuzz-cell_yaml fuzz-wld
 #   build-fuzz/bin/fuzz-cell_yaml -runs=10000000 tests/fuzz/corpus/cell_yaml
+# The long run with the options of the report (leaks on, -max_len=8192, -timeout=10,
+# -rss_limit_mb=2048, wall time and peak RSS logged): tests/fuzz/run_long.sh.
 # A short run of each is a ctest ("fuzz: <name> short run"); the normal suite
 # replays the corpus with mutations on any compiler (tests/unit/io).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -1,0 +1,25 @@
+#!/bin/sh
+# The long fuzz run of one target (issue 5: at least 10 million executions):
+#   tests/fuzz/run_long.sh BUILD_DIR NAME [MAX_SECONDS]
+# BUILD_DIR is a clang build with -DUKMS_BUILD_FUZZ=ON -DUKMS_SANITIZE=address,undefined
+# (see CMakeLists.txt here: every target gets -fsanitize=address,undefined
+# -fno-sanitize-recover=all, so a UBSan finding aborts). New inputs go to
+# BUILD_DIR/logs/corpus-NAME, the seed corpus in the tree is read only; findings to
+# BUILD_DIR/logs/artifacts-NAME/; the log, with libFuzzer's final stats and
+# /usr/bin/time -v (wall time, peak RSS), to BUILD_DIR/logs/fuzz-NAME.log.
+# Run one target at a time on a shared machine.
+set -e
+build=$(cd "$1" && pwd); name=$2; secs=${3:-0}
+src=$(cd "$(dirname "$0")" && pwd)
+mkdir -p "$build/logs/corpus-$name" "$build/logs/artifacts-$name"
+cd "$build/logs"
+export ASAN_OPTIONS=detect_leaks=1
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+date -u +"start %FT%TZ" > "fuzz-$name.log"
+status=0
+/usr/bin/time -v "$build/bin/fuzz-$name" -runs=10000000 -max_total_time="$secs" -max_len=8192 -timeout=10 \
+  -rss_limit_mb=2048 -detect_leaks=1 -seed=1 -print_final_stats=1 -artifact_prefix="artifacts-$name/" \
+  "corpus-$name" "$src/corpus/$name" >> "fuzz-$name.log" 2>&1 || status=$?
+echo "exit $status" >> "fuzz-$name.log"
+date -u +"end %FT%TZ" >> "fuzz-$name.log"
+exit $status
