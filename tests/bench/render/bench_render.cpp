@@ -12,13 +12,16 @@
 // The cube grid of the earlier figures is kept as BM_frame_cubes.
 //
 // Run: build-*/bin/bench-render  (LP_NUM_THREADS changes the figures, not the pixels)
-// CPU time is the benchmark thread's; llvmpipe rasterises on its own threads, so
-// compare it with the wall (real) time on a shared machine.
+// Time is wall time; CPU is the whole process (llvmpipe rasterises on its own
+// threads); main_thread_ms is the benchmark thread alone. On a shared machine the
+// wall time grows with the load, the CPU times much less.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <random>
@@ -196,7 +199,11 @@ void run_frames(benchmark::State& state, const std::string& label, WorkCell& cel
     state.SkipWithError(s.message().c_str());
     return;
   }
+  // The first sync tessellates every object (and builds its levels of detail).
+  const auto sync_start = std::chrono::steady_clock::now();
   renderer.sync(cell.scene);
+  const double first_sync_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - sync_start).count();
   render::FrameSettings frame;
   frame.camera = render::framing_camera(renderer.cache().bounds(), render::StandardView::iso, true, 1280, 720);
   if (view == View::station) {
@@ -216,8 +223,17 @@ void run_frames(benchmark::State& state, const std::string& label, WorkCell& cel
   Robot* robot = nullptr;
   for (NodeId n : nodes)
     if ((robot = as_robot(cell.scene.object(n)))) break;
+  // One frame outside the timing: the first uploads the whole batch and lets
+  // llvmpipe compile its shader variants.
+  render::FrameStats stats = renderer.draw(cell.scene, frame);
+  glFinish();
   long k = 0;
-  render::FrameStats stats;
+  const auto thread_cpu_ms = [] {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+  };
+  const double main_start = thread_cpu_ms();
   for (auto _ : state) {
     if (moving) {
       ++k;
@@ -240,6 +256,10 @@ void run_frames(benchmark::State& state, const std::string& label, WorkCell& cel
   if (const char* dir = std::getenv("UKMS_BENCH_PNG_DIR")) {
     (void)render::write_png(render::read_framebuffer(1280, 720), std::filesystem::path(dir) / (label + ".png"));
   }
+  // CPU time of this thread alone (scene sync, draw list, llvmpipe's vertex work and
+  // binning); the rest of the process time is llvmpipe's rasteriser threads.
+  state.counters["main_thread_ms"] = (thread_cpu_ms() - main_start) / double(std::max<benchmark::IterationCount>(state.iterations(), 1));
+  state.counters["first_sync_ms"] = first_sync_ms;
   state.counters["objects"] = double(cell.scene.size());
   state.counters["triangles"] = double(stats.triangles);
   state.counters["draw_calls"] = stats.draw_calls;

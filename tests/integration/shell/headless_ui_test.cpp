@@ -31,7 +31,7 @@ const Robot& robot_of(gui::Editor& editor) {
 
 }  // namespace
 
-TEST_CASE("pendant: Inverse lists the solver's eight solutions; choose, learn, save, undo") {
+TEST_CASE("pendant: Inverse lists the solver's eight solutions, then choose, learn, save, undo") {
   Registry registry;
   registry.discover({.directories = {UKMS_PLUGIN_DIR}, .default_locations = false});
   auto made = gui::HeadlessShell::create(registry, 1280, 720);

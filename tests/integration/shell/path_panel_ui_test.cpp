@@ -149,7 +149,7 @@ TEST_CASE("path panel: reorder, rename, delete, move type and speed reach the sa
   CHECK(targets_of(the_path(editor)).back() == "Home");
 }
 
-TEST_CASE("simulation: step and play move the robot along the solved trajectory; pause holds; stop restores") {
+TEST_CASE("simulation: step and play move the robot along the solved trajectory, pause holds, stop restores") {
   const fs::path file = cell_file("simulation.yaml");
   auto owned = shell_with_paths_open(file);
   gui::HeadlessShell& shell = *owned;
