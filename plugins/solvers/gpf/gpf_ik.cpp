@@ -347,11 +347,25 @@ double turn_free_difference(double q, double s) {
   return d - k * kTwoPi;
 }
 
-// The weighted squared distance of joint i, whole turns removed: a lower bound of what the
-// core's nearest choice measures (it compares some turn of q with the seed).
+// Joint i's weighted squared term of the distance the core's nearest choice measures
+// (IkSolver::solve: each joint turned by whole turns into its limits, +- 1e-9, nearest the
+// seed), or +infinity when no turn of q is within the limits: such a solution is
+// outside_limits and never chosen over one within limits, which the search requires.
 double joint_term(const NearestQuery& n, int i, double q) {
   const double d = turn_free_difference(q, n.seed[i]);
-  return n.weight[i] * d * d;
+  const double turned = n.seed[i] + d;  // the turn of q nearest the seed
+  constexpr double kBand = 1e-9, kRounding = 1e-12;
+  if (turned >= n.lower[i] - kBand + kRounding && turned <= n.upper[i] + kBand - kRounding)
+    return n.weight[i] * d * d;  // the usual case: the core keeps that turn
+  // Beyond a limit (or within rounding of one): the core's own range of turns, with its
+  // expressions, so that it is the same range; the distance is convex in the turn, so the
+  // nearest admissible turn is the nearest one clamped into that range.
+  const double k_lo = std::ceil((n.lower[i] - 1e-9 - q) / (2 * kPi));
+  const double k_hi = std::floor((n.upper[i] + 1e-9 - q) / (2 * kPi));
+  if (k_lo > k_hi) return std::numeric_limits<double>::infinity();
+  const double k = std::clamp(std::nearbyint((n.seed[i] - q) / (2 * kPi)), k_lo, k_hi);
+  const double e = q + k * 2 * kPi - n.seed[i];
+  return n.weight[i] * e * e;
 }
 
 // b is farther than a by more than rounding can explain (squared distances in, a finite):
@@ -359,16 +373,6 @@ double joint_term(const NearestQuery& n, int i, double q) {
 bool clearly_farther(double b2, double a2) {
   const double a = std::sqrt(a2);
   return std::sqrt(b2) > a + 1e-9 * (1.0 + a);
-}
-
-// The turn of q nearest the seed lies within the joint's limits: the core keeps that turn,
-// so its distance is exactly the turn-free one (and the solution is not outside_limits).
-bool nearest_turn_within_limits(const NearestQuery& n, const GpfSolution& s) {
-  for (int i = 0; i < 6; ++i) {
-    const double q = n.seed[i] + turn_free_difference(s.q[i], n.seed[i]);
-    if (!(q >= n.lower[i] && q <= n.upper[i])) return false;
-  }
-  return true;
 }
 
 }  // namespace
@@ -460,7 +464,8 @@ bool solve_nearest(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& se
       }
     }
   }
-  if (best_index < 0 || !clearly_farther(rival2, best2) || !nearest_turn_within_limits(n, best)) return false;
+  // best2 finite: every joint of the best has a turn within its limits.
+  if (best_index < 0 || !clearly_farther(rival2, best2)) return false;
   out.solution[best_index] = best;
   out.count = 1;
   return true;

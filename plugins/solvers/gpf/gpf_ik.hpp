@@ -68,12 +68,14 @@ struct NearestQuery {
 /// The one solution the core's nearest choice would pick among the eight of solve(), found
 /// by opening only the branches that can hold it: joint 1 nearest the seed first, then the
 /// elbow, then the wrist; a branch is skipped when the joints it fixes are already farther
-/// from the seed than the best solution found. Returns true when that is proven: `out` then
-/// holds that solution alone (bit-identical to solve()'s entry at the same index), or none
-/// when solve() finds none, with the same reach limits as solve(). Returns false (out
-/// unspecified) when no bound can prove it: two solutions at nearly the same distance (an
-/// elbow or wrist singularity), or the nearest solution's nearest turn outside a joint's
-/// limits (then the core prefers another solution within limits). Call solve() then.
+/// from the seed than the best solution found (distances as the core measures them: each
+/// joint turned into its limits nearest the seed; a joint with no turn within its limits
+/// rules its branch out, as the core prefers solutions within limits). Returns true when
+/// that is proven: `out` then holds that solution alone (bit-identical to solve()'s entry
+/// at the same index), or none when solve() finds none, with the same reach limits as
+/// solve(). Returns false (out unspecified) when no bound can prove it: two solutions at
+/// nearly the same distance (an elbow or wrist singularity), or no solution within limits.
+/// Call solve() then.
 bool solve_nearest(const GpfModel& model, const Pose& base_T_tool, const GpfSeed& seed,
                    const NearestQuery& query, double reach_tolerance_mm, GpfSolutions& out);
 
