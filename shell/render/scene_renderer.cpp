@@ -424,12 +424,14 @@ FrameStats SceneRenderer::draw(const Scene& scene, const FrameSettings& s) {
         outline_key_ = key;
       }
       silhouette_.find(cache_.vertices(), s.camera.eye(), forward, s.camera.perspective(), outline_lines_);
-      glUseProgram(mesh_program_.id());
+      // Unlit, in the selection colour (the line program reads the mesh vertices'
+      // position and colour at the same locations).
+      glUseProgram(line_program_.id());
       glEnable(GL_STENCIL_TEST);
       glBindVertexArray(outline_vao_);
       glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(outline_lines_.size() * sizeof(std::uint32_t)),
                    outline_lines_.empty() ? nullptr : outline_lines_.data(), GL_STREAM_DRAW);
-      glUniform4f(mesh_program_.uniform("u_tint"), c.r, c.g, c.b, 1.0f);
+      glUniform4f(line_program_.uniform("u_override"), c.r, c.g, c.b, 1.0f);
       glStencilFunc(GL_NOTEQUAL, 1, 0xff);
       glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
       glDisable(GL_DEPTH_TEST);
