@@ -7,7 +7,8 @@
 //   valgrind --tool=callgrind --toggle-collect='ukms::gpf::solve*'
 //            bench-gpf --benchmark_filter=raw/irb6400 --benchmark_min_time=0.01
 // (one command line)
-// and divide Ir by the calls of ukms::gpf::solve (callgrind_annotate --inclusive=yes).
+// and divide Ir by the calls of ukms::gpf::solve (callgrind_annotate --inclusive=yes);
+// for the nearest search the same with 'ukms::gpf::solve_nearest*' and raw_nearest/irb6400.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -123,6 +124,32 @@ void raw_nearest(benchmark::State& state, int which) {
   state.counters["decided_alone"] = static_cast<double>(decided) / static_cast<double>(state.iterations());
 }
 
+// Nearest mode with far seeds: random reachable poses, each with a random seed in
+// [-pi, pi]^6 (a one-off `ukms ik --nearest`, the first point of a path).
+void raw_nearest_far(benchmark::State& state, int which) {
+  const Chain chain = robot(which);
+  const gpf::GpfModel model = *gpf::make_gpf_model(chain);
+  const std::vector<Pose> poses = reachable_poses(chain, 1024);
+  std::mt19937_64 rng(kSeed + 1);
+  std::uniform_real_distribution<double> turn(-kPi, kPi);
+  std::vector<gpf::NearestQuery> queries(1024);
+  for (gpf::NearestQuery& q : queries)
+    for (int j = 0; j < 6; ++j) {
+      q.seed[j] = turn(rng);
+      q.lower[j] = chain.row(j).min;
+      q.upper[j] = chain.row(j).max;
+    }
+  gpf::GpfSolutions out;
+  std::size_t i = 0, decided = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ & 1023;
+    if (gpf::solve_nearest(model, poses[k], {}, queries[k], 1e-3, out)) ++decided;
+    else gpf::solve(model, poses[k], {}, 1e-3, out);
+    benchmark::DoNotOptimize(out);
+  }
+  state.counters["decided_alone"] = static_cast<double>(decided) / static_cast<double>(state.iterations());
+}
+
 const IkSolver& plugin() {
   static Registry registry;
   static const IkSolver* solver = [] {
@@ -182,6 +209,7 @@ BENCHMARK_CAPTURE(wrapped, irb6400_verify, 0, true);
 BENCHMARK_CAPTURE(wrapped, arcmate120il_no_verify, 1, false);
 BENCHMARK_CAPTURE(raw_nearest, irb6400_path, 0);
 BENCHMARK_CAPTURE(raw_nearest, arcmate120il_path, 1);
+BENCHMARK_CAPTURE(raw_nearest_far, irb6400_far_seeds, 0);
 BENCHMARK_CAPTURE(wrapped_nearest, irb6400_path, 0, IkOptions::Mode::nearest);
 BENCHMARK_CAPTURE(wrapped_nearest, irb6400_path_all_sorted, 0, IkOptions::Mode::all);
 BENCHMARK_CAPTURE(wrapped_nearest, arcmate120il_path, 1, IkOptions::Mode::nearest);

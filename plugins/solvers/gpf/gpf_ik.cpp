@@ -338,34 +338,51 @@ void reset(GpfSolutions& out) {
 
 // ---- nearest search --------------------------------------------------------------------
 
-// Whole turns removed: the signed difference q - s in [-pi, pi] (s may be any finite angle
-// below 2^50 rad; the 1.5 * 2^52 trick rounds to the nearest integer without libm).
+// Round to the nearest integer (ties to even), floor and ceil, for |x| < 2^51, without
+// libm (no SSE4.1 round instruction on baseline x86-64): adding and subtracting 1.5 * 2^52
+// leaves the nearest integer, which is then corrected by one where it overshoots.
+double round_to_integer(double x) {
+  constexpr double kRound = 6755399441055744.0;
+  return (x + kRound) - kRound;
+}
+double floor_of(double x) {
+  const double r = round_to_integer(x);
+  return r > x ? r - 1.0 : r;
+}
+double ceil_of(double x) {
+  const double r = round_to_integer(x);
+  return r < x ? r + 1.0 : r;
+}
+
+// Whole turns removed: the signed difference q - s in [-pi, pi] (|q - s| < 2^50 rad).
 double turn_free_difference(double q, double s) {
-  constexpr double kRound = 6755399441055744.0, kInvTwoPi = 1.0 / kTwoPi;
   const double d = q - s;
-  const double k = (d * kInvTwoPi + kRound) - kRound;
-  return d - k * kTwoPi;
+  return d - round_to_integer(d * (1.0 / kTwoPi)) * kTwoPi;
+}
+
+// Joint i's term where the turn of q nearest the seed is beyond a limit (or within rounding
+// of one): the core's own range of turns, from its expressions (floor and ceil exact here
+// too), so that it is the same range; the distance is convex in the turn, so the nearest
+// admissible turn is the nearest one clamped into that range. +infinity: no turn within.
+__attribute__((noinline)) double limited_joint_term(const NearestQuery& n, int i, double q) {
+  const double k_lo = ceil_of((n.lower[i] - 1e-9 - q) / (2 * kPi));
+  const double k_hi = floor_of((n.upper[i] + 1e-9 - q) / (2 * kPi));
+  if (k_lo > k_hi) return std::numeric_limits<double>::infinity();
+  const double k = std::clamp(round_to_integer((n.seed[i] - q) / (2 * kPi)), k_lo, k_hi);
+  const double e = q + k * 2 * kPi - n.seed[i];
+  return n.weight[i] * e * e;
 }
 
 // Joint i's weighted squared term of the distance the core's nearest choice measures
 // (IkSolver::solve: each joint turned by whole turns into its limits, +- 1e-9, nearest the
 // seed), or +infinity when no turn of q is within the limits: such a solution is
 // outside_limits and never chosen over one within limits, which the search requires.
-double joint_term(const NearestQuery& n, int i, double q) {
+UKMS_GPF_INLINE double joint_term(const NearestQuery& n, int i, double q) {
   const double d = turn_free_difference(q, n.seed[i]);
   const double turned = n.seed[i] + d;  // the turn of q nearest the seed
-  constexpr double kBand = 1e-9, kRounding = 1e-12;
-  if (turned >= n.lower[i] - kBand + kRounding && turned <= n.upper[i] + kBand - kRounding)
-    return n.weight[i] * d * d;  // the usual case: the core keeps that turn
-  // Beyond a limit (or within rounding of one): the core's own range of turns, with its
-  // expressions, so that it is the same range; the distance is convex in the turn, so the
-  // nearest admissible turn is the nearest one clamped into that range.
-  const double k_lo = std::ceil((n.lower[i] - 1e-9 - q) / (2 * kPi));
-  const double k_hi = std::floor((n.upper[i] + 1e-9 - q) / (2 * kPi));
-  if (k_lo > k_hi) return std::numeric_limits<double>::infinity();
-  const double k = std::clamp(std::nearbyint((n.seed[i] - q) / (2 * kPi)), k_lo, k_hi);
-  const double e = q + k * 2 * kPi - n.seed[i];
-  return n.weight[i] * e * e;
+  constexpr double kBand = 1e-9 - 1e-12;  // the core's tolerance, less rounding
+  if (turned >= n.lower[i] - kBand && turned <= n.upper[i] + kBand) return n.weight[i] * d * d;
+  return limited_joint_term(n, i, q);
 }
 
 // b is farther than a by more than rounding can explain (squared distances in, a finite):

@@ -97,11 +97,15 @@ bool nearest_query(const Chain& chain, const IkOptions& options, NearestQuery& q
   for (int i = 0; i < 6; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const double w = k < options.joint_weights.size() ? options.joint_weights[k] : 1.0;
-    if (!(w >= 0.0 && w < 1e100) || !(std::abs(seed[i]) < 1e6)) return false;
+    // The search's turn arithmetic is exact for angles below 2^50 rad; far beyond any robot.
+    const DhRow& row = chain.row(i);
+    if (!(w >= 0.0 && w < 1e100) || !(std::abs(seed[i]) < 1e6) || !(std::abs(row.min) < 1e6) ||
+        !(std::abs(row.max) < 1e6))
+      return false;
     query.seed[i] = seed[i];
     query.weight[i] = w;
-    query.lower[i] = chain.row(i).min;
-    query.upper[i] = chain.row(i).max;
+    query.lower[i] = row.min;
+    query.upper[i] = row.max;
   }
   return true;
 }
