@@ -46,6 +46,7 @@ objects:
         config_arm: free
         config_elbow: free
         config_wrist: free
+        config_turns: []
         move_type: joint
         speed: 100
         zone: 0
@@ -62,6 +63,7 @@ objects:
         config_arm: free
         config_elbow: free
         config_wrist: free
+        config_turns: []
         move_type: joint
         speed: 100
         zone: 0
@@ -78,6 +80,7 @@ objects:
         config_arm: free
         config_elbow: free
         config_wrist: free
+        config_turns: []
         move_type: joint
         speed: 100
         zone: 0
@@ -94,6 +97,7 @@ objects:
         config_arm: free
         config_elbow: free
         config_wrist: free
+        config_turns: []
         move_type: joint
         speed: 100
         zone: 0
@@ -110,6 +114,7 @@ objects:
         config_arm: free
         config_elbow: free
         config_wrist: free
+        config_turns: []
         move_type: joint
         speed: 100
         zone: 0
@@ -126,6 +131,7 @@ objects:
         config_arm: free
         config_elbow: free
         config_wrist: free
+        config_turns: []
         move_type: joint
         speed: 100
         zone: 0
@@ -142,6 +148,7 @@ objects:
         config_arm: free
         config_elbow: free
         config_wrist: free
+        config_turns: []
         move_type: joint
         speed: 100
         zone: 0

@@ -1,10 +1,16 @@
 #include "ukms/kinematics/chain.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <string>
 
 namespace ukms {
 namespace {
+
+std::uint64_t next_model_id() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
 
 bool is_rigid(const Pose& p) {
   if (!p.matrix().allFinite()) return false;
@@ -59,6 +65,7 @@ Expected<Chain> Chain::create(ChainSpec spec) {
   if (!is_rigid(spec.flange_T_tool)) return Error{"tool transform is not a rigid transform"};
 
   Chain c;
+  c.model_id_ = next_model_id();
   c.rows_ = spec.rows;
   c.joint_map_ = spec.joint_map.empty() ? std::vector<JointMapEntry>(n) : spec.joint_map;
   c.mount_T_base_ = spec.mount_T_base;
@@ -101,6 +108,7 @@ int Chain::first_joint_outside_limits(const JointVector& q, double tolerance) co
 
 Chain Chain::with_tool(const Pose& flange_T_tool) const {
   Chain c = *this;
+  c.model_id_ = next_model_id();
   c.flange_T_tool_ = flange_T_tool;
   c.spec_.flange_T_tool = flange_T_tool;
   return c;

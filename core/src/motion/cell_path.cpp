@@ -84,7 +84,12 @@ Expected<PathProblem> resolve_path(const WorkCell& cell, const Path& path, const
     r.comment = m.comment;
     if (const auto* tp = dynamic_cast<const TargetPoint*>(&cell.scene.object(*node))) {
       r.pinned = tp->pinned_configuration();
+      r.pinned_turns = tp->pinned_turns();
       r.taught_joints = tp->stored_joints(chain);
+      if (!r.pinned_turns.empty() && static_cast<int>(r.pinned_turns.size()) != chain.dof())
+        return Error{at + ", target '" + m.target + "', field 'config_turns': " +
+                     std::to_string(r.pinned_turns.size()) + " turn numbers for a robot of " +
+                     std::to_string(chain.dof()) + " joints"};
     }
     if (m.type == MoveType::circular) {
       if (m.via.empty()) return Error{at + ", field 'via': a circular move needs an auxiliary point"};

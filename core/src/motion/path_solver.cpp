@@ -133,7 +133,8 @@ class PathRun {
     motion.q0 = from;
 
     const SolutionChoice choice = choose_solution(*problem_.solver, problem_.chain, move.base_T_target, from,
-                                                  index == 0, move.pinned, options_.joint_weights);
+                                                  index == 0, SolutionPin(move.pinned, move.pinned_turns),
+                                                  options_.joint_weights);
     target.solutions = choice.solutions;
     target.solutions_within_limits = choice.solutions_within_limits;
     target.reachable = choice.solutions_within_limits > 0;
@@ -207,6 +208,17 @@ class PathRun {
               " but the target pins " + to_string(*move.pinned) +
               "; a Cartesian move cannot change configuration (use a joint move or change the pin)"));
       target.explanation += "; refused: the pin " + to_string(*move.pinned) + " is not the arrival configuration";
+    }
+    if (!move.pinned_turns.empty() && !matches_turns(problem_.chain, end, move.pinned_turns)) {
+      std::vector<int> arrived;
+      for (int i = 0; i < end.size(); ++i) arrived.push_back(turn_number(end[i]));
+      solution_.findings.push_back(make_finding(
+          FindingKind::configuration_change, index, 1.0,
+          "configuration change required: the " + std::string(to_string(move.type)) + " move arrives at '" +
+              move.target_name + "' with the turns " + turns_to_string(arrived) + " but the target pins " +
+              turns_to_string(move.pinned_turns) + "; a Cartesian move cannot change turns (use a joint move or " +
+              "change the pin)"));
+      target.explanation += "; refused: the pinned turns are not the arrival's";
     }
     if (geometry->is_circular()) target.via_joints = via_solution(*geometry, track, move);
     report_indicator_changes(problem_, track, index, solution_.findings);

@@ -31,10 +31,11 @@ CartesianTiming time_cartesian(const std::vector<TrackedSample>& samples, double
                                const Chain& chain, int segment_index) {
   CartesianTiming out;
   const std::size_t n = samples.size();
-  out.samples.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    out.samples[k].s = samples[k].s;
-    out.samples[k].q = samples[k].q;
+  out.samples.reserve(n);  // not resize: each sample is written once (10,000s per move)
+  for (const TrackedSample& tracked : samples) {
+    SegmentSample& sample = out.samples.emplace_back();
+    sample.s = tracked.s;
+    sample.q = tracked.q;
   }
   if (n < 2) return out;
 

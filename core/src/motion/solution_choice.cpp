@@ -70,7 +70,39 @@ void settle_wrist_split(const Chain& chain, IkSolution& s, const JointVector& re
   }
 }
 
+// Moves each revolute joint to its pinned turn (the same angle, whole turns apart) and
+// re-flags the limits.
+void apply_turns(const Chain& chain, IkSolution& s, const std::vector<int>& turns) {
+  if (turns.empty()) return;
+  for (int i = 0; i < s.joints.size() && static_cast<std::size_t>(i) < turns.size(); ++i) {
+    if (chain.row(i).type != JointType::revolute) continue;
+    const double shift = turns[static_cast<std::size_t>(i)] - turn_number(s.joints[i]);
+    s.joints[i] += shift * 2 * kPi;
+  }
+  s.configuration.turns = configuration(chain, s.joints).turns;
+  s.joints_outside_limits.clear();
+  for (int i = 0; i < s.joints.size(); ++i) {
+    const DhRow& r = chain.row(i);
+    if (s.joints[i] < r.min - 1e-9 || s.joints[i] > r.max + 1e-9) s.joints_outside_limits.push_back(i);
+  }
+  if (s.joints_outside_limits.empty()) s.flags &= ~kOutsideLimits;
+  else s.flags |= kOutsideLimits;
+}
+
 }  // namespace
+
+bool matches_turns(const Chain& chain, const JointVector& q, const std::vector<int>& turns) {
+  for (int i = 0; i < q.size() && static_cast<std::size_t>(i) < turns.size(); ++i)
+    if (chain.row(i).type == JointType::revolute && turn_number(q[i]) != turns[static_cast<std::size_t>(i)])
+      return false;
+  return true;
+}
+
+std::string turns_to_string(const std::vector<int>& turns) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < turns.size(); ++i) s += (i ? ", " : "") + std::to_string(turns[i]);
+  return s + "]";
+}
 
 std::string_view to_string(ChoiceRule r) {
   switch (r) {
@@ -90,8 +122,8 @@ bool matches_pin(const Configuration& c, const Configuration& pin) {
 
 SolutionChoice choose_solution(const IkSolver& solver, const Chain& chain, const Pose& base_T_target,
                                const JointVector& reference, bool first_target,
-                               const std::optional<Configuration>& pin,
-                               const std::vector<double>& joint_weights) {
+                               const SolutionPin& target_pin, const std::vector<double>& joint_weights) {
+  const std::optional<Configuration>& pin = target_pin.configuration;
   IkOptions options;
   options.mode = IkOptions::Mode::all;
   options.seed = reference;  // also picks each joint's turn nearest the reference
@@ -102,7 +134,10 @@ SolutionChoice choose_solution(const IkSolver& solver, const Chain& chain, const
   choice.solutions = static_cast<int>(result.solutions.size());
   std::vector<IkSolution> solutions = result.solutions;
   const int wanted_wrist = pin && pin->wrist != 0 ? pin->wrist : configuration(chain, reference).wrist;
-  for (IkSolution& s : solutions) settle_wrist_split(chain, s, reference, wanted_wrist, joint_weights);
+  for (IkSolution& s : solutions) {
+    settle_wrist_split(chain, s, reference, wanted_wrist, joint_weights);
+    apply_turns(chain, s, target_pin.turns);
+  }
   std::vector<const IkSolution*> within;
   std::vector<int> outside_joints;
   for (const IkSolution& s : solutions) {
@@ -117,14 +152,17 @@ SolutionChoice choose_solution(const IkSolver& solver, const Chain& chain, const
   std::sort(outside_joints.begin(), outside_joints.end());
   choice.solutions_within_limits = static_cast<int>(within.size());
 
+  const std::string turns_pin =
+      target_pin.turns.empty() ? std::string() : " with the pinned turns " + turns_to_string(target_pin.turns);
   if (within.empty()) {
-    choice.failure = FindingKind::unreachable;
+    choice.failure = target_pin.turns.empty() || result.solutions.empty() ? FindingKind::unreachable
+                                                                          : FindingKind::pinned_configuration;
     if (result.solutions.empty())
       choice.explanation = "no solution: " + (result.message.empty() ? std::string(to_string(result.status))
                                                                       : result.message);
     else
-      choice.explanation = "all " + std::to_string(result.solutions.size()) +
-                           " solutions are outside the joint limits (" + joint_names(outside_joints) + ")";
+      choice.explanation = "all " + std::to_string(result.solutions.size()) + " solutions" + turns_pin +
+                           " are outside the joint limits (" + joint_names(outside_joints) + ")";
     return choice;
   }
 
@@ -139,23 +177,26 @@ SolutionChoice choose_solution(const IkSolver& solver, const Chain& chain, const
                              " solutions within the joint limits";
   const std::string from = first_target ? "the robot's current joints" : "the previous target's joints";
 
-  if (pin) {
+  if (!target_pin.empty()) {
+    const Configuration free;  // turns alone pinned: every branch matches
+    const std::string pinned = (pin ? "configuration " + to_string(*pin) : std::string("turns")) +
+                               (pin ? turns_pin : " " + turns_to_string(target_pin.turns));
     std::vector<const IkSolution*> matching;
     for (const IkSolution* s : within)
-      if (matches_pin(s->configuration, *pin)) matching.push_back(s);
+      if (matches_pin(s->configuration, pin.value_or(free))) matching.push_back(s);
     if (matching.empty()) {
       std::string available;
       for (const IkSolution* s : within) available += (available.empty() ? "" : "; ") + to_string(s->configuration);
       choice.failure = FindingKind::pinned_configuration;
-      choice.explanation = "no solution within the joint limits has the pinned configuration " +
-                           to_string(*pin) + " (available: " + available + ")";
+      choice.explanation = "no solution within the joint limits has the pinned " + pinned + " (available: " +
+                           available + ")";
       return choice;
     }
     const IkSolution* best = nearest(matching);
     choice.found = true;
     choice.solution = *best;
     choice.rule = ChoiceRule::pinned_configuration;
-    choice.explanation = "pinned configuration " + to_string(*pin) + ": " +
+    choice.explanation = "pinned " + pinned + ": " +
                          std::to_string(matching.size()) + " matching of " + counts + "; nearest to " + from +
                          " (distance " + describe_distance(chain, distance(best)) + ")";
     return choice;

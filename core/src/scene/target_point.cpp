@@ -1,9 +1,12 @@
 #include "ukms/scene/target_point.hpp"
 
+#include <cmath>
+
 namespace ukms {
 namespace {
 
 const std::vector<std::string> kConfigOptions{"free", "+1", "-1"};
+constexpr int kMaxPinnedTurns = 8;  // a joint of +-3,000 deg; more is a typo
 
 int config_from_option(const std::string& s) { return s == "+1" ? 1 : s == "-1" ? -1 : 0; }
 std::string option_from_config(int v) { return v > 0 ? "+1" : v < 0 ? "-1" : "free"; }
@@ -55,6 +58,10 @@ void TargetPoint::set_pinned_configuration(std::optional<Configuration> c) {
   pinned_ = c;
   touch();
 }
+void TargetPoint::set_pinned_turns(std::vector<int> turns) {
+  pinned_turns_ = std::move(turns);
+  touch();
+}
 void TargetPoint::set_robot(std::string name) {
   robot_ = std::move(name);
   touch();
@@ -73,6 +80,10 @@ std::vector<PropertyInfo> TargetPoint::do_properties() const {
                  .group = "Configuration", .type = PropertyType::enumeration,
                  .options = kConfigOptions,
                  .description = "Configuration indicator the path must use (free: nearest)"});
+  p.push_back({.key = "config_turns", .label = "Pinned turns", .group = "Configuration",
+               .type = PropertyType::number_list, .unit = "turns",
+               .description = "Turn number of each joint the path must use, floor((q + 180) / 360) "
+                              "(empty: free, the nearest turn)"});
   p.push_back({.key = "move_type", .label = "Move type", .group = "Motion",
                .type = PropertyType::enumeration, .options = {"joint", "linear", "circular"}});
   p.push_back({.key = "speed", .label = "Speed", .group = "Motion", .type = PropertyType::number,
@@ -90,6 +101,7 @@ PropertyValue TargetPoint::do_get(std::string_view key) const {
   if (key == "config_arm") return option_from_config(c.arm);
   if (key == "config_elbow") return option_from_config(c.elbow);
   if (key == "config_wrist") return option_from_config(c.wrist);
+  if (key == "config_turns") return std::vector<double>(pinned_turns_.begin(), pinned_turns_.end());
   if (key == "move_type") return std::string(to_string(move_type_));
   if (key == "speed") return speed_;
   if (key == "zone") return zone_;
@@ -110,6 +122,18 @@ Status TargetPoint::do_set(std::string_view key, const PropertyValue& value) {
     (key == "config_arm" ? c.arm : key == "config_elbow" ? c.elbow : c.wrist) = v;
     if (c.arm == 0 && c.elbow == 0 && c.wrist == 0) pinned_.reset();
     else pinned_ = c;
+  } else if (key == "config_turns") {
+    const auto& v = std::get<std::vector<double>>(value);
+    if (v.size() > static_cast<std::size_t>(kMaxJoints))
+      return Error{"'config_turns' has more than " + std::to_string(kMaxJoints) + " values"};
+    std::vector<int> turns;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!(std::abs(v[i]) <= kMaxPinnedTurns) || v[i] != std::round(v[i]))
+        return Error{"'config_turns' entry " + std::to_string(i + 1) + " is not a whole number of turns from -" +
+                     std::to_string(kMaxPinnedTurns) + " to " + std::to_string(kMaxPinnedTurns)};
+      turns.push_back(static_cast<int>(v[i]));
+    }
+    pinned_turns_ = std::move(turns);
   } else if (key == "move_type") {
     move_type_ = *parse_move_type(std::get<std::string>(value));
   } else if (key == "speed") {

@@ -1,6 +1,7 @@
 #include "ukms/solve/ik_solver.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -9,24 +10,26 @@
 namespace ukms {
 namespace {
 
+std::atomic<std::uint64_t> solver_generation{1};
+
 // Shifts revolute joints by whole turns into their limits where an equivalent angle
 // fits, choosing the turn nearest the reference value.
 void wrap_into_limits(const Chain& chain, JointVector& q, const JointVector* reference) {
+  constexpr double kTurn = 2 * kPi;
   for (int i = 0; i < q.size(); ++i) {
     const DhRow& r = chain.row(i);
     if (r.type != JointType::revolute) continue;
-    const double ref = reference ? (*reference)[i] : 0.0;
-    // Candidates q + k 2pi inside [min, max]; keep the one nearest `ref`.
-    const double k_lo = std::ceil((r.min - 1e-9 - q[i]) / (2 * kPi));
-    const double k_hi = std::floor((r.max + 1e-9 - q[i]) / (2 * kPi));
+    const bool inside = q[i] >= r.min - 1e-9 && q[i] <= r.max + 1e-9;
+    if (inside && !reference) continue;
+    // Candidates q + k 2pi inside [min, max]; keep the one nearest the reference (0
+    // without one). The distance is convex in k, so the nearest k is the rounded
+    // unconstrained one, clamped to the range.
+    const double k_lo = std::ceil((r.min - 1e-9 - q[i]) / kTurn);
+    const double k_hi = std::floor((r.max + 1e-9 - q[i]) / kTurn);
     if (k_lo > k_hi) continue;  // no equivalent inside: leave it, it gets flagged
-    if (q[i] >= r.min - 1e-9 && q[i] <= r.max + 1e-9 && !reference) continue;
-    double best = q[i] + k_lo * 2 * kPi;
-    for (double k = k_lo + 1; k <= k_hi; ++k) {
-      const double c = q[i] + k * 2 * kPi;
-      if (std::abs(c - ref) < std::abs(best - ref)) best = c;
-    }
-    q[i] = best;
+    const double ref = reference ? (*reference)[i] : 0.0;
+    const double k = std::clamp(std::round((ref - q[i]) / kTurn), k_lo, k_hi);
+    q[i] += k * kTurn;
   }
 }
 
@@ -95,7 +98,7 @@ double joint_distance(const JointVector& a, const JointVector& b, const std::vec
   return std::sqrt(sum);
 }
 
-IkSolver::~IkSolver() = default;
+IkSolver::~IkSolver() { solver_generation.fetch_add(1, std::memory_order_acq_rel); }
 
 std::string_view IkSolver::id() const { return do_id(); }
 std::string_view IkSolver::label() const { return do_label(); }
@@ -109,6 +112,24 @@ Support IkSolver::supports(const Chain& chain) const {
   } catch (...) {
     return Support::refused("solver failed to check the chain");
   }
+}
+
+bool IkSolver::serves(const Chain& chain) const {
+  // Path tracking solves one chain thousands of times: remember the last "yes" per
+  // thread (a chain's model_id stands for its whole, unchangeable content).
+  // A destroyed solver bumps the generation, so a new one at the same address starts
+  // afresh.
+  struct LastSupported {
+    const IkSolver* solver = nullptr;
+    std::uint64_t chain = 0;
+    std::uint64_t generation = 0;
+  };
+  thread_local LastSupported last;
+  const std::uint64_t generation = solver_generation.load(std::memory_order_acquire);
+  if (last.solver == this && last.chain == chain.model_id() && last.generation == generation) return true;
+  if (!supports(chain).yes) return false;
+  last = {this, chain.model_id(), generation};
+  return true;
 }
 
 IkResult IkSolver::solve(const Chain& chain, const Pose& base_T_tool, const IkOptions& options) const {
@@ -125,8 +146,10 @@ IkResult IkSolver::solve(const Chain& chain, const Pose& base_T_tool, const IkOp
   if (options.seed && (options.seed->size() != chain.dof() || !options.seed->allFinite()))
     return fail(IkStatus::invalid_input, "the seed must have " + std::to_string(chain.dof()) +
                                              " finite joint values");
-  if (Support s = supports(chain); !s.yes)
+  if (!serves(chain)) {
+    const Support s = supports(chain);
     return fail(IkStatus::unsupported, "solver '" + std::string(id()) + "' does not serve this chain: " + s.reason);
+  }
 
   IkResult result;
   try {
@@ -138,10 +161,10 @@ IkResult IkSolver::solve(const Chain& chain, const Pose& base_T_tool, const IkOp
   }
 
   const JointVector* reference = options.seed ? &*options.seed : nullptr;
-  std::vector<IkSolution> checked;
-  checked.reserve(result.solutions.size());
-  for (IkSolution& s : result.solutions) {
-    if (s.joints.size() != chain.dof() || !s.joints.allFinite()) continue;
+  // In place: path tracking calls this every step, so no second list.
+  std::vector<IkSolution>& checked = result.solutions;
+  std::erase_if(checked, [&](const IkSolution& s) { return s.joints.size() != chain.dof() || !s.joints.allFinite(); });
+  for (IkSolution& s : checked) {
     wrap_into_limits(chain, s.joints, reference);
     if (options.verify) {
       const PoseDistance d = pose_distance(forward_kinematics(chain, s.joints), base_T_tool);
@@ -156,15 +179,16 @@ IkResult IkSolver::solve(const Chain& chain, const Pose& base_T_tool, const IkOp
       s.configuration.turns = c.turns;
     }
     flag_limits(chain, s);
-    if (options.all_turns) {
+  }
+  if (options.all_turns) {
+    std::vector<IkSolution> expanded;
+    for (const IkSolution& s : checked)
       for (IkSolution& t : expand_turns(chain, s)) {
         flag_limits(chain, t);
         t.configuration.turns = configuration(chain, t.joints).turns;
-        checked.push_back(std::move(t));
+        expanded.push_back(std::move(t));
       }
-    } else {
-      checked.push_back(std::move(s));
-    }
+    checked = std::move(expanded);
   }
   const std::size_t before_limits = checked.size();
   if (options.within_limits_only)
@@ -185,9 +209,8 @@ IkResult IkSolver::solve(const Chain& chain, const Pose& base_T_tool, const IkOp
         best_in_limits = in_limits;
       }
     }
-    IkSolution keep = std::move(checked[best]);
-    checked.clear();
-    checked.push_back(std::move(keep));
+    if (best != 0) checked.front() = std::move(checked[best]);
+    checked.resize(1);
   } else if (reference && options.sort_by_seed_distance) {
     std::vector<std::pair<double, std::size_t>> order(checked.size());
     for (std::size_t i = 0; i < checked.size(); ++i)
@@ -202,11 +225,9 @@ IkResult IkSolver::solve(const Chain& chain, const Pose& base_T_tool, const IkOp
     // No seed: the first solution within limits.
     auto it = std::find_if(checked.begin(), checked.end(),
                            [](const IkSolution& s) { return (s.flags & kOutsideLimits) == 0; });
-    IkSolution keep = std::move(it == checked.end() ? checked.front() : *it);
-    checked.clear();
-    checked.push_back(std::move(keep));
+    if (it != checked.end() && it != checked.begin()) checked.front() = std::move(*it);
+    checked.resize(1);
   }
-  result.solutions = std::move(checked);
   if (result.status == IkStatus::ok && result.solutions.empty()) {
     result.status = IkStatus::unreachable;
     if (before_limits > 0)

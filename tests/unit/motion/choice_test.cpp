@@ -51,7 +51,7 @@ TEST_CASE("choice: solutions outside the limits are not chosen; none inside is u
     // Joint 1 at most 30 deg: the elbow-negative solution of A has q1 > 30.
     const Chain chain = planar_chain(-kPi, deg_to_rad(30));
     const Pose a = forward_kinematics(chain, deg3(20, 70, -40));
-    const SolutionChoice pick = choose_solution(solver, chain, a, deg3(60, -50, 0), false, std::nullopt);
+    const SolutionChoice pick = choose_solution(solver, chain, a, deg3(60, -50, 0), false, {});
     REQUIRE(pick.found);
     CHECK(pick.solution.joints[1] > 0);
     CHECK(pick.solutions == 2);
@@ -60,14 +60,14 @@ TEST_CASE("choice: solutions outside the limits are not chosen; none inside is u
   SUBCASE("both are outside") {
     const Chain chain = planar_chain(-kPi, deg_to_rad(10));
     const Pose a = forward_kinematics(chain, deg3(20, 70, -40));
-    const SolutionChoice pick = choose_solution(solver, chain, a, deg3(0, 0, 0), true, std::nullopt);
+    const SolutionChoice pick = choose_solution(solver, chain, a, deg3(0, 0, 0), true, {});
     CHECK_FALSE(pick.found);
     CHECK(pick.failure == FindingKind::unreachable);
     CHECK(pick.explanation == "all 2 solutions are outside the joint limits (joint 1)");
   }
   SUBCASE("out of reach") {
     const Chain chain = planar_chain();
-    const SolutionChoice pick = choose_solution(solver, chain, planar_pose(2000, 0), deg3(0, 0, 0), true, std::nullopt);
+    const SolutionChoice pick = choose_solution(solver, chain, planar_pose(2000, 0), deg3(0, 0, 0), true, {});
     CHECK_FALSE(pick.found);
     CHECK(pick.explanation == "no solution: the wrist point is out of reach");
   }
@@ -182,5 +182,70 @@ TEST_CASE("make_program: the chosen joints, poses, speeds and zones of every mov
     Expected<Program> none = make_program(c.cell, bad, c.registry);
     REQUIRE_FALSE(none.has_value());
     CHECK(none.error().message.find("move 1 (to 'far')") != std::string::npos);
+  }
+}
+
+TEST_CASE("choice: pinned turns put a joint of more than one turn where the pin says, or refuse with a reason") {
+  const IkSolver& solver = PlanarSolver();
+  const Chain chain = planar_chain(deg_to_rad(-400), deg_to_rad(400));
+  const Pose a = forward_kinematics(chain, deg3(20, 70, -40));
+  const JointVector near_zero = deg3(0, 60, -30);
+  SUBCASE("free: the turn nearest the reference") {
+    const SolutionChoice pick = choose_solution(solver, chain, a, deg3(350, 60, -30), false, {});
+    REQUIRE(pick.found);
+    CHECK(rad_to_deg(pick.solution.joints[0]) == doctest::Approx(380));
+  }
+  SUBCASE("turn +1 pinned on joint 1 wins over the nearer turn 0") {
+    const SolutionChoice pick = choose_solution(solver, chain, a, near_zero, false, SolutionPin({}, {1, 0, 0}));
+    REQUIRE(pick.found);
+    CHECK(rad_to_deg(pick.solution.joints[0]) == doctest::Approx(380));
+    CHECK(pick.solution.joints[1] > 0);  // still the nearest elbow
+    CHECK(pick.rule == ChoiceRule::pinned_configuration);
+    CHECK(pick.explanation.find("pinned turns [1, 0, 0]") != std::string::npos);
+  }
+  SUBCASE("turn -1") {
+    const SolutionChoice pick = choose_solution(solver, chain, a, near_zero, false, SolutionPin({}, {-1, 0, 0}));
+    REQUIRE(pick.found);
+    CHECK(turn_number(pick.solution.joints[0]) == -1);  // the nearest of the two elbows, a turn back
+    CHECK(pose_distance(forward_kinematics(chain, pick.solution.joints), a).position_mm < 1e-9);
+  }
+  SUBCASE("turn +2 lies outside the joint range: refused, naming the turns and the joint") {
+    const SolutionChoice pick = choose_solution(solver, chain, a, near_zero, false, SolutionPin({}, {2, 0, 0}));
+    CHECK_FALSE(pick.found);
+    CHECK(pick.failure == FindingKind::pinned_configuration);
+    CHECK(pick.explanation == "all 2 solutions with the pinned turns [2, 0, 0] are outside the joint limits (joint 1)");
+  }
+}
+
+TEST_CASE("path: a linear move cannot change the turns a target pins; a joint move can") {
+  PlanarCell c(planar_chain(deg_to_rad(-400), deg_to_rad(400)));
+  const Chain& chain = c.arm().chain();
+  c.target("A", forward_kinematics(chain, deg3(20, 70, -40)));
+  auto b = std::make_unique<Target>();
+  b->set_origin(forward_kinematics(chain, deg3(25, 65, -40)));
+  b->set_pinned_turns({1, 0, 0});
+  REQUIRE(c.cell.scene.add(std::move(b), "B", c.robot, 0));
+  c.set_joints_deg(0, 60, -30);
+  SUBCASE("linear: refused at the arrival") {
+    const PathSolution s = c.solve(c.path({{"A", MoveType::joint}, {"B", MoveType::linear}}));
+    CHECK_FALSE(s.complete());
+    const Finding* f = find_kind(s, FindingKind::configuration_change);
+    REQUIRE(f);
+    CHECK(f->segment == 1);
+    CHECK(f->message.find("with the turns [0, 0, 0] but the target pins [1, 0, 0]") != std::string::npos);
+  }
+  SUBCASE("joint: turns round to the pinned turn") {
+    const PathSolution s = c.solve(c.path({{"A", MoveType::joint}, {"B", MoveType::joint}}));
+    REQUIRE(s.complete());
+    CHECK(rad_to_deg(s.targets[1].joints[0]) == doctest::Approx(385));
+    CHECK(s.targets[1].rule == ChoiceRule::pinned_configuration);
+  }
+  SUBCASE("turns for the wrong number of joints: the path does not resolve, the error names the field") {
+    auto& target = dynamic_cast<TargetPoint&>(c.cell.scene.object(*c.cell.scene.find("B")));
+    target.set_pinned_turns({1, 0});
+    Expected<PathSolution> s = solve_path(c.cell, c.path({{"B", MoveType::joint}}), c.registry);
+    REQUIRE_FALSE(s.has_value());
+    CHECK(s.error().message.find("field 'config_turns': 2 turn numbers for a robot of 3 joints") !=
+          std::string::npos);
   }
 }

@@ -26,8 +26,8 @@ TEST_CASE("ukms plugins --plugin-path DIR lists every candidate with its reason 
   for (const std::string& line : std::vector<std::string>{
            "loaded  fixture.good 1.2.3",
            "    object types: fixture.widget fixture.arm1\n    solvers: fixture.planar1\n    exporters: fixture.csv\n",
-           "rejected  ?  " + fs::weakly_canonical(fixture("abi_major_2")).string(),
-           "reason: built for plugin ABI 2.0, this host has ABI 1.0",
+           "rejected  ?  " + fs::weakly_canonical(fixture("abi_major_next")).string(),
+           "reason: built for plugin ABI 3.0, this host has ABI 2.0",
            "rejected  fixture.toolchain_mismatch 1.0",
            "reason: toolchain mismatch: _GLIBCXX_USE_CXX11_ABI is 0 in the plugin, 1 in the host",
            "reason: not a shared library: the file does not start with the ELF magic",
@@ -96,7 +96,7 @@ TEST_CASE("ukms --plugin FILE with a bad file exits 4 and says why") {
       {"not_elf", "rejected: not a shared library"},
       {"plain_library", "rejected: not a UKMS plugin"},
       {"no_entry", "rejected: no ukms_plugin_entry_v1 symbol"},
-      {"abi_major_2", "rejected: built for plugin ABI 2.0"},
+      {"abi_major_next", "rejected: built for plugin ABI 3.0"},
       {"toolchain_mismatch", "rejected: toolchain mismatch"},
       {"entry_throws", "failed: entry function failed: fixture: the licence file"},
       {"unresolved_symbol", "failed: cannot load: "},
@@ -136,9 +136,9 @@ TEST_CASE("ukms plugins --inspect FILE shows one file, a bad one exits 4") {
   CHECK(doc["id"] == "fixture.good");
   CHECK(doc["state"] == "loaded");
   CHECK(doc["object_types"] == nlohmann::json::array({"fixture.widget", "fixture.arm1"}));
-  const RunResult bad = ukms_cli({"plugins", "--inspect", fixture("abi_major_2").string()}, dir.path());
+  const RunResult bad = ukms_cli({"plugins", "--inspect", fixture("abi_major_next").string()}, dir.path());
   CHECK(bad.exit_code == 4);
-  CHECK(bad.out.find("reason: built for plugin ABI 2.0") != std::string::npos);
+  CHECK(bad.out.find("reason: built for plugin ABI 3.0") != std::string::npos);
 }
 
 TEST_CASE("the user's view of the discovery order, with a copied ukms executable") {

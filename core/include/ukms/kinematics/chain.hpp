@@ -2,6 +2,7 @@
 // The robot model: immutable once built. Joint values live apart, in a JointVector,
 // and the algorithms are free functions over (const Chain&, const JointVector&).
 
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -59,8 +60,14 @@ class Chain {
 
   const ChainSpec& spec() const { return spec_; }
 
+  /// Equal for two chains only when one is a copy of the other (so they are equal in
+  /// every respect: a chain never changes). Lets solvers cache what they derive from
+  /// a chain (a model, whether they serve it) without comparing DH tables. Never 0.
+  std::uint64_t model_id() const { return model_id_; }
+
  private:
   Chain() = default;
+  std::uint64_t model_id_ = 0;
   ChainSpec spec_;
   std::vector<DhRow> rows_;
   std::vector<double> cos_alpha_, sin_alpha_;

@@ -22,6 +22,9 @@ struct ResolvedMove {
   Pose base_T_target = Pose::Identity();  ///< tool pose in the robot base frame (mm)
   /// A/E/W the target pins (fields 0 = free), or nullopt.
   std::optional<Configuration> pinned;
+  /// Turn numbers the target pins (turn_number() per joint; prismatic entries are
+  /// ignored), or empty: the turn nearest the previous joints.
+  std::vector<int> pinned_turns;
   /// Circular moves: the auxiliary point.
   std::string via_name;
   std::optional<Pose> base_T_via;

@@ -13,7 +13,10 @@
 
 #include "ukms/kinematics/joint_vector.hpp"
 
-#define UKMS_ABI_MAJOR 1
+// The major changes with the layout or virtual functions of any class that crosses
+// the boundary (2: Chain gained model_id, TargetPoint pinned turns), so a plugin built
+// against older headers is refused instead of crashing.
+#define UKMS_ABI_MAJOR 2
 #define UKMS_ABI_MINOR 0
 
 extern "C" {

@@ -34,6 +34,11 @@ class TargetPoint : public Object3D {
   const std::optional<Configuration>& pinned_configuration() const { return pinned_; }
   void set_pinned_configuration(std::optional<Configuration> c);
 
+  /// Turn numbers the user pinned, one per joint (turn_number() of each revolute
+  /// joint's value; ignored for prismatic joints). Empty: free (nearest turn).
+  const std::vector<int>& pinned_turns() const { return pinned_turns_; }
+  void set_pinned_turns(std::vector<int> turns);
+
   /// Name of the robot this point belongs to.
   const std::string& robot() const { return robot_; }
   void set_robot(std::string name);
@@ -54,6 +59,7 @@ class TargetPoint : public Object3D {
 
   std::vector<double> stored_joints_;
   std::optional<Configuration> pinned_;
+  std::vector<int> pinned_turns_;
   std::string robot_;
   MoveType move_type_ = MoveType::linear;
   double speed_ = 250.0;

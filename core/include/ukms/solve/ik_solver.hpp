@@ -42,6 +42,8 @@ class IkSolver {
   IkSolver() = default;
 
  private:
+  bool serves(const Chain& chain) const;  ///< supports(chain).yes, remembered
+
   virtual std::string_view do_id() const = 0;
   virtual std::string_view do_label() const = 0;
   virtual SolverKind do_kind() const = 0;
