@@ -80,8 +80,10 @@ const char* why_singular(Measure which) {
 
 class Tracker {
  public:
-  Tracker(const PathProblem& problem, const PathOptions& options, const CartesianSegment& segment, int index)
+  Tracker(const PathProblem& problem, const PathOptions& options, const CartesianSegment& segment, int index,
+          std::vector<TrackedSample> storage)
       : problem_(problem), options_(options), segment_(segment), index_(index) {
+    result_.samples = std::move(storage);
     ik_.mode = IkOptions::Mode::nearest;
     ik_.verify = false;  // checked here, by the forward pass that also gives the measures
     ik_.stay_on_seed_branch = true;
@@ -312,8 +314,9 @@ class Tracker {
 SingularityMeasures measures_at(const Chain& chain, const JointVector& q) { return singularity_measures(chain, q); }
 
 TrackResult track_segment(const PathProblem& problem, const PathOptions& options, const CartesianSegment& segment,
-                          const JointVector& start, int segment_index) {
-  return Tracker(problem, options, segment, segment_index).run(start);
+                          const JointVector& start, int segment_index, std::vector<TrackedSample> storage) {
+  storage.clear();
+  return Tracker(problem, options, segment, segment_index, std::move(storage)).run(start);
 }
 
 void report_approaches(const Chain& chain, const PathOptions& options, const std::vector<TrackedSample>& samples,

@@ -26,8 +26,12 @@ struct TrackResult {
 /// Tracks `segment` from `start` (joints at s = 0). `segment_index` goes into the
 /// findings. Uses nearest-mode IK seeded with the previous sample, without the
 /// solver's own verification: each sample is checked here by one forward pass.
+/// `storage` becomes the result's samples (cleared first): a caller that tracks many
+/// segments hands back the last result's vector, so 10,000s of samples reuse memory
+/// already touched instead of faulting in fresh pages every move.
 TrackResult track_segment(const PathProblem& problem, const PathOptions& options,
-                          const CartesianSegment& segment, const JointVector& start, int segment_index);
+                          const CartesianSegment& segment, const JointVector& start, int segment_index,
+                          std::vector<TrackedSample> storage = {});
 
 /// The measures at a joint vector (for target checks).
 SingularityMeasures measures_at(const Chain& chain, const JointVector& q);

@@ -78,6 +78,21 @@ void report_indicator_changes(const PathProblem& problem, const detail::TrackRes
   }
 }
 
+// The tracked samples of one move (10,000s) are scratch: time_cartesian() copies what
+// the solution keeps. Their vector is kept per thread, so that tracking reuses memory
+// already touched rather than faulting in new pages for every move and every path.
+constexpr std::size_t kMaxRecycledSamples = 1u << 20;  // ~150 MB; a larger one is freed
+
+std::vector<detail::TrackedSample>& recycled_samples() {
+  thread_local std::vector<detail::TrackedSample> samples;
+  return samples;
+}
+
+void recycle(std::vector<detail::TrackedSample>&& samples) {
+  if (samples.capacity() > kMaxRecycledSamples) return;
+  recycled_samples() = std::move(samples);
+}
+
 class PathRun {
  public:
   PathRun(const PathProblem& problem, const PathOptions& options) : problem_(problem), options_(options) {}
@@ -173,7 +188,12 @@ class PathRun {
                                                 "move to '" + move.target_name + "': " + geometry.error().message));
       return;
     }
-    detail::TrackResult track = detail::track_segment(problem_, options_, *geometry, from, index);
+    detail::TrackResult track = detail::track_segment(problem_, options_, *geometry, from, index,
+                                                      std::move(recycled_samples()));
+    struct Recycle {  // the samples' memory goes back for the next move, whatever happens
+      std::vector<detail::TrackedSample>& samples;
+      ~Recycle() { recycle(std::move(samples)); }
+    } recycle_on_exit{track.samples};
     std::vector<FindingKind> crossed;
     bool unreachable_reported = false;
     for (const Finding& f : track.findings) {
