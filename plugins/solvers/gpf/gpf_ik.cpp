@@ -98,22 +98,44 @@ double completing_theta6(const GpfModel& m, const Matrix3& M, double t4, double 
   return fast_atan2(n(1, 0), n(0, 0));
 }
 
+// The wrist columns (n, s, a of base_R_wrist) against frame 1's axes: what the two elbows
+// of one arm branch share. x3 = c23 u + K1 s23 z0 and z3 = K2 K3 (s23 u - K1 c23 z0) with
+// u = (c1, s1, 0), and y3 = K1 K2 K3 (s1, -c1, 0) is the same for both elbows, so each
+// entry of M = 3R0 base_R_wrist that the wrist needs is a rotation by theta23 of these.
+struct WristFrame {
+  double c1, s1;
+  double u_n, u_s, u_a;  // u . n, u . s, u . a
+  double m23;            // y3 . a
+};
+
+UKMS_GPF_INLINE WristFrame wrist_frame(const GpfModel& m, const Matrix3& R, double c1, double s1) {
+  const double k123 = m.k1 * m.k2 * m.k3;
+  return {c1,
+          s1,
+          c1 * R(0, 0) + s1 * R(1, 0),
+          c1 * R(0, 1) + s1 * R(1, 1),
+          c1 * R(0, 2) + s1 * R(1, 2),
+          k123 * (s1 * R(0, 2) - c1 * R(1, 2))};
+}
+
 // The two wrist solutions of one arm solution: out[0] has W = +1, out[1] W = -1.
 // Returns the singularity flags.
-UKMS_GPF_INLINE std::uint32_t solve_wrist(const GpfModel& m, const Matrix3& base_R_wrist, double c1, double s1,
-                          double c23, double s23, const GpfSeed& seed, WristAngles out[2]) {
-  const Vector3 x3(c1 * c23, s1 * c23, m.k1 * s23);
-  const double k123 = m.k1 * m.k2 * m.k3, k23 = m.k2 * m.k3;
-  const Vector3 y3(k123 * s1, -k123 * c1, 0.0);
-  const Vector3 z3(k23 * c1 * s23, k23 * s1 * s23, -k23 * m.k1 * c23);
-  const auto nw = base_R_wrist.col(0), sw = base_R_wrist.col(1), aw = base_R_wrist.col(2);
-  const double m13 = x3.dot(aw), m23 = y3.dot(aw), m33 = z3.dot(aw);
-  const double m31 = z3.dot(nw), m32 = z3.dot(sw);
+UKMS_GPF_INLINE std::uint32_t solve_wrist(const GpfModel& m, const Matrix3& base_R_wrist, const WristFrame& f,
+                                          double c23, double s23, const GpfSeed& seed, WristAngles out[2]) {
+  const double k23 = m.k2 * m.k3;
+  const double m13 = c23 * f.u_a + m.k1 * s23 * base_R_wrist(2, 2), m23 = f.m23;
+  const double m33 = k23 * (s23 * f.u_a - m.k1 * c23 * base_R_wrist(2, 2));
+  const double m31 = k23 * (s23 * f.u_n - m.k1 * c23 * base_R_wrist(2, 0));
+  const double m32 = k23 * (s23 * f.u_s - m.k1 * c23 * base_R_wrist(2, 1));
   const double c5 = -m.k4 * m.k5 * m33;
   const double s5_abs = std::sqrt(m13 * m13 + m23 * m23);
   const std::uint32_t flags = s5_abs < kSingularFlag ? kWristSingular : 0u;
 
-  auto full_m = [&] {
+  auto full_m = [&] {  // the whole M, near and at the singularity only
+    const double c1 = f.c1, s1 = f.s1, k123 = m.k1 * k23;
+    const Vector3 x3(c1 * c23, s1 * c23, m.k1 * s23);
+    const Vector3 y3(k123 * s1, -k123 * c1, 0.0);
+    const Vector3 z3(k23 * c1 * s23, k23 * s1 * s23, -k23 * m.k1 * c23);
     Matrix3 M;
     M.row(0) = x3.transpose() * base_R_wrist;
     M.row(1) = y3.transpose() * base_R_wrist;
@@ -302,10 +324,11 @@ UKMS_GPF_INLINE Elbow solve_elbow(const GpfModel& m, const Shoulder& sh, const A
 
 // The two wrist members of one arm and elbow branch, as joint values, written into
 // `up` (W = +1) and `down` (W = -1).
-UKMS_GPF_INLINE void solve_members(const GpfModel& m, const Target& t, const Shoulder& sh, int a, const Elbow& el,
+UKMS_GPF_INLINE void solve_members(const GpfModel& m, const Target& t, const Shoulder& sh, int a,
+                                   const WristFrame& wf, const Elbow& el,
                    const GpfSeed& seed, GpfSolution& up, GpfSolution& down) {
   WristAngles wrist[2];
-  const std::uint32_t flags = el.flags | solve_wrist(m, t.R, sh.c1[a], sh.s1[a], el.c23, el.s23, seed, wrist);
+  const std::uint32_t flags = el.flags | solve_wrist(m, t.R, wf, el.c23, el.s23, seed, wrist);
   const double q1 = to_joint_near(sh.t1[a], m.theta_offset[0]);
   const double q2 = to_joint(el.t2, m.theta_offset[1]), q3 = to_joint(el.t3, m.theta_offset[2]);
   GpfSolution* const members[2] = {&up, &down};
@@ -406,10 +429,11 @@ void solve(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& seed, doub
     ArmPlane p;
     if (!arm_reaches(m, sh, a, tol, p, out)) continue;
     solve_arm_angles(m, sh, p);
+    const WristFrame wf = wrist_frame(m, t.R, sh.c1[a], sh.s1[a]);
     const int A = a == 0 ? 1 : -1;
     for (int e = 0; e < 2; ++e) {
       const int E = e == 0 ? 1 : -1;
-      solve_members(m, t, sh, a, solve_elbow(m, sh, p, A, E), seed, out.solution[thesis_index(A, E, 1)],
+      solve_members(m, t, sh, a, wf, solve_elbow(m, sh, p, A, E), seed, out.solution[thesis_index(A, E, 1)],
                     out.solution[thesis_index(A, E, -1)]);
       out.count += 2;
     }
@@ -450,6 +474,7 @@ bool solve_nearest(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& se
     }
     ArmPlane& p = plane[a];
     solve_arm_angles(m, sh, p);
+    const WristFrame wf = wrist_frame(m, t.R, sh.c1[a], sh.s1[a]);
     const int A = a == 0 ? 1 : -1;
     Elbow elbow[2];
     double elbow_bound[2];
@@ -465,7 +490,7 @@ bool solve_nearest(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& se
         continue;
       }
       GpfSolution members[2];
-      solve_members(m, t, sh, a, elbow[e], seed, members[0], members[1]);
+      solve_members(m, t, sh, a, wf, elbow[e], seed, members[0], members[1]);
       for (int wi = 0; wi < 2; ++wi) {
         // The members share q1..q3, whose terms make up the elbow's bound.
         double d2 = elbow_bound[e];
