@@ -10,21 +10,13 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cli_cell.hpp"
 #include "commands.hpp"
-#include "ukms/io/cell_file.hpp"
 #include "ukms/motion/cell_path.hpp"
 #include "ukms/scene/robot.hpp"
 
 namespace ukms::cli {
 namespace {
-
-// File units: deg for revolute joints, mm for prismatic ones.
-std::vector<double> file_units(const Chain& chain, const JointVector& q) {
-  std::vector<double> out;
-  for (int i = 0; i < q.size(); ++i)
-    out.push_back(chain.row(i).type == JointType::revolute ? rad_to_deg(q[i]) : q[i]);
-  return out;
-}
 
 std::string indicator(int v) { return v > 0 ? "+1" : v < 0 ? "-1" : " 0"; }
 
@@ -41,7 +33,7 @@ nlohmann::json to_json(const PathProblem& problem, const PathSolution& s, double
                      {"type", std::string(to_string(t.type))},
                      {"reachable", t.reachable},
                      {"reached", t.reached},
-                     {"joints", file_units(problem.chain, t.joints)},
+                     {"joints", display_joints(problem.chain, t.joints)},
                      {"config", config_json(t.configuration)},
                      {"flags", flag_names(t.flags)},
                      {"rule", std::string(to_string(t.rule))},
@@ -50,7 +42,7 @@ nlohmann::json to_json(const PathProblem& problem, const PathSolution& s, double
                      {"solutions_within_limits", t.solutions_within_limits},
                      {"start_time_s", t.start_time_s},
                      {"end_time_s", t.end_time_s}};
-    if (t.via_joints) j["via_joints"] = file_units(problem.chain, *t.via_joints);
+    if (t.via_joints) j["via_joints"] = display_joints(problem.chain, *t.via_joints);
     targets.push_back(std::move(j));
   }
   nlohmann::json findings = nlohmann::json::array();
@@ -69,12 +61,12 @@ nlohmann::json to_json(const PathProblem& problem, const PathSolution& s, double
                      {"solver", s.solver_id},
                      {"complete", s.complete()},
                      {"cycle_time_s", s.cycle_time_s},
-                     {"start_joints", file_units(problem.chain, s.start_joints)},
+                     {"start_joints", display_joints(problem.chain, s.start_joints)},
                      {"targets", targets},
                      {"findings", findings}};
   if (step > 0) {
     nlohmann::json samples = nlohmann::json::array();
-    for (const TrajectorySample& x : s.trajectory) samples.push_back({{"t", x.t}, {"joints", file_units(problem.chain, x.q)}});
+    for (const TrajectorySample& x : s.trajectory) samples.push_back({{"t", x.t}, {"joints", display_joints(problem.chain, x.q)}});
     out["trajectory"] = {{"step_s", step}, {"samples", samples}};
   }
   return out;
@@ -92,7 +84,7 @@ void print_text(std::ostream& out, const PathProblem& problem, const PathSolutio
                                indicator(t.configuration.wrist);
     const char* reach = !t.reachable ? "NO" : t.reached ? "ok" : "blocked";
     std::string joints;
-    for (double v : file_units(problem.chain, t.joints)) {
+    for (double v : display_joints(problem.chain, t.joints)) {
       char buf[32];
       std::snprintf(buf, sizeof buf, "%9.3f", v);
       joints += buf;
@@ -132,10 +124,6 @@ void print_text(std::ostream& out, const PathProblem& problem, const PathSolutio
 }  // namespace
 
 int run_path(Context& ctx) {
-  if (ctx.args.positional.size() != 1) {
-    *ctx.err << ctx.program << ": expected one CELL file\n";
-    return kExitUsage;
-  }
   PathOptions options;
   if (auto dt = ctx.args.value("--trajectory")) {
     auto v = parse_numbers("--trajectory", {*dt});
@@ -145,28 +133,22 @@ int run_path(Context& ctx) {
     }
     options.trajectory_step_s = (*v)[0];
   }
-  if (int rc = ctx.load_plugins(); rc != kExitOk) return rc;
-  const std::string file = ctx.args.positional[0];
-  std::vector<std::string> warnings;
-  auto cell = load_work_cell(file, *ctx.registry, &warnings);
-  for (const auto& w : warnings) *ctx.err << ctx.program << ": warning: " << w << "\n";
-  if (!cell) {
-    *ctx.err << ctx.program << ": " << cell.error().message << "\n";
-    return kExitInput;
-  }
+  WorkCell cell;
+  if (int rc = load_cell(ctx, cell); rc != kExitOk) return rc;
+  const std::string& file = ctx.args.positional[0];
   std::vector<const Path*> paths;
   if (auto name = ctx.args.value("--path")) {
-    const Path* p = cell->find_path(*name);
+    const Path* p = cell.find_path(*name);
     if (!p) {
       std::string names;
-      for (const Path& q : cell->paths) names += (names.empty() ? "'" : ", '") + q.name + "'";
+      for (const Path& q : cell.paths) names += (names.empty() ? "'" : ", '") + q.name + "'";
       *ctx.err << ctx.program << ": " << file << ": no path named '" << *name << "'; the cell has "
                << (names.empty() ? std::string("no paths") : names) << "\n";
       return kExitInput;
     }
     paths.push_back(p);
   } else {
-    for (const Path& p : cell->paths) paths.push_back(&p);
+    for (const Path& p : cell.paths) paths.push_back(&p);
   }
   if (paths.empty()) {
     *ctx.err << ctx.program << ": " << file << ": the cell has no paths\n";
@@ -177,13 +159,13 @@ int run_path(Context& ctx) {
   bool complete = true;
   for (const Path* path : paths) {
     // A missing solver is a plugin problem (exit 4); the rest of the lookup is input.
-    if (auto robot = cell->robot_node(path->robot); robot) {
-      if (auto solver = choose_solver(*cell, *robot, *ctx.registry); !solver) {
+    if (auto robot = cell.robot_node(path->robot); robot) {
+      if (auto solver = choose_solver(cell, *robot, *ctx.registry); !solver) {
         *ctx.err << ctx.program << ": path '" << path->name << "': " << solver.error().message << "\n";
         return kExitPlugin;
       }
     }
-    Expected<PathProblem> problem = resolve_path(*cell, *path, *ctx.registry);
+    Expected<PathProblem> problem = resolve_path(cell, *path, *ctx.registry);
     if (!problem) {
       *ctx.err << ctx.program << ": " << file << ": " << problem.error().message << "\n";
       return kExitInput;
