@@ -2,8 +2,8 @@
 // Solving and simulating a path (thesis 4.2.6, 5.3.4 and future work 6.3 items 1 and
 // 2): one solution per target, interpolation of every move, findings, timing.
 //
-// Solution choice per target: a configuration pinned on the target wins (the
-// nearest solution that matches it); otherwise the solution nearest the previous
+// Solution choice per target: a configuration pinned on the target (A, E, W, turn
+// numbers) wins (the nearest solution that matches it); otherwise the solution nearest the previous
 // target's joints (weighted joint distance) among those within the limits, a singular
 // one giving way to a regular one of the same arm/elbow branch (solution_choice.hpp);
 // the first target starts from the robot's current joints. Linear and circular moves
