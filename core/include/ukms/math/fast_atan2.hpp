@@ -32,14 +32,15 @@ inline constexpr double kP[11] = {
 // One table, so a sector costs one address computation.
 struct Sector {
   double num_y, num_x, den_y, den_x, base_hi, base_lo;
+  double pad[2];  // 64 bytes: the row address is one shift of the index
 };
 inline constexpr Sector kSectors[6] = {
-    {1, 0, 0, 1, 0.0, 0.0},                                         // [0, pi/8]: u = y/x
-    {1, -1, 1, 1, 0.7853981633974483, 3.061616997868383e-17},       // pi/4 + atan((y-x)/(y+x))
-    {0, -1, 1, 0, 1.5707963267948966, 6.123233995736766e-17},       // pi/2 - atan(x/y)
-    {-1, 0, 0, 1, 3.141592653589793, 1.2246467991473532e-16},       // mirrors: pi - ...
-    {-1, 1, 1, 1, 2.356194490192345, 9.184850993605148e-17},
-    {0, 1, 1, 0, 1.5707963267948966, 6.123233995736766e-17}};
+    {1, 0, 0, 1, 0.0, 0.0, {0, 0}},                                         // [0, pi/8]: u = y/x
+    {1, -1, 1, 1, 0.7853981633974483, 3.061616997868383e-17, {0, 0}},       // pi/4 + atan((y-x)/(y+x))
+    {0, -1, 1, 0, 1.5707963267948966, 6.123233995736766e-17, {0, 0}},       // pi/2 - atan(x/y)
+    {-1, 0, 0, 1, 3.141592653589793, 1.2246467991473532e-16, {0, 0}},       // mirrors: pi - ...
+    {-1, 1, 1, 1, 2.356194490192345, 9.184850993605148e-17, {0, 0}},
+    {0, 1, 1, 0, 1.5707963267948966, 6.123233995736766e-17, {0, 0}}};
 inline constexpr double kTanPi8 = 0.41421356237309503;   // sqrt(2) - 1
 inline constexpr double kTan3Pi8 = 2.414213562373095;    // sqrt(2) + 1
 }  // namespace fast_atan2_detail
