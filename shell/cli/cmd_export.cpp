@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "ukms/io/atomic_file.hpp"
 #include "ukms/io/cell_file.hpp"
+#include "ukms/io/cell_path.hpp"
 #include "ukms/motion/program_builder.hpp"
 
 namespace ukms::cli {

@@ -12,7 +12,7 @@
 
 #include "cli_cell.hpp"
 #include "commands.hpp"
-#include "ukms/motion/cell_path.hpp"
+#include "ukms/io/cell_path.hpp"
 #include "ukms/scene/robot.hpp"
 
 namespace ukms::cli {

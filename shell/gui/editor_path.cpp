@@ -7,7 +7,7 @@
 #include <imgui_stdlib.h>
 
 #include "gui/editor.hpp"
-#include "ukms/motion/cell_path.hpp"
+#include "ukms/io/cell_path.hpp"
 #include "ukms/scene/robot.hpp"
 
 namespace ukms::gui {

@@ -40,11 +40,4 @@ Expected<Program> make_program(const PathProblem& problem, const PathSolution& s
   return p;
 }
 
-Expected<Program> make_program(const WorkCell& cell, const Path& path, const Registry& registry) {
-  Expected<PathProblem> problem = resolve_path(cell, path, registry);
-  if (!problem) return problem.error();
-  const PathSolution solution = solve_path(*problem);
-  return make_program(*problem, solution);
-}
-
 }  // namespace ukms

@@ -4,7 +4,7 @@
 #include "test_chains.hpp"
 #include "ukms/io/cell_file.hpp"
 #include "ukms/kinematics/forward.hpp"
-#include "ukms/motion/cell_path.hpp"
+#include "ukms/io/cell_path.hpp"
 #include "ukms/scene/robot.hpp"
 
 using namespace ukms;

@@ -10,7 +10,7 @@
 
 #include "gui/headless_shell.hpp"
 #include "scratch_dir.hpp"
-#include "ukms/motion/cell_path.hpp"
+#include "ukms/io/cell_path.hpp"
 #include "ukms/scene/robot.hpp"
 
 namespace fs = std::filesystem;

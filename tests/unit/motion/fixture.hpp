@@ -3,7 +3,7 @@
 // to build paths.
 
 #include "planar_arm.hpp"
-#include "ukms/motion/cell_path.hpp"
+#include "ukms/io/cell_path.hpp"
 
 namespace ukms::test {
 

@@ -2,7 +2,8 @@
 // From a solved path to what exporters write (ukms/export/program.hpp).
 
 #include "ukms/export/program.hpp"
-#include "ukms/motion/cell_path.hpp"
+#include "ukms/motion/path_problem.hpp"
+#include "ukms/motion/path_solution.hpp"
 
 namespace ukms {
 
@@ -11,8 +12,5 @@ namespace ukms {
 /// base frame, chosen joints (DH values) and configuration, via point, speed, zone and
 /// comment. Fails, listing the error findings, unless `solution.complete()`.
 Expected<Program> make_program(const PathProblem& problem, const PathSolution& solution);
-
-/// resolve_path(), solve_path() and the above, for a path of a work cell.
-Expected<Program> make_program(const WorkCell& cell, const Path& path, const Registry& registry);
 
 }  // namespace ukms

@@ -1,7 +1,8 @@
 #pragma once
-// Paths of a work cell: looking up the robot, targets and solver (the one part of the
-// motion module that knows the work-cell document).
+// Paths of a work cell: looking up the robot, targets and solver, then solving or
+// exporting. The work-cell layer on top of the motion module (which knows no cell).
 
+#include "ukms/export/program.hpp"
 #include "ukms/io/work_cell.hpp"
 #include "ukms/motion/path_problem.hpp"
 #include "ukms/motion/path_solver.hpp"
@@ -23,5 +24,8 @@ Expected<PathProblem> resolve_path(const WorkCell& cell, const Path& path, const
 /// resolve_path() then solve_path(); the error is resolve_path's.
 Expected<PathSolution> solve_path(const WorkCell& cell, const Path& path, const Registry& registry,
                                   const PathOptions& options = {});
+
+/// resolve_path(), solve_path() and make_program() (motion/program_builder.hpp).
+Expected<Program> make_program(const WorkCell& cell, const Path& path, const Registry& registry);
 
 }  // namespace ukms

@@ -1,7 +1,8 @@
-#include "ukms/motion/cell_path.hpp"
+#include "ukms/io/cell_path.hpp"
 
 #include <cmath>
 
+#include "ukms/motion/program_builder.hpp"
 #include "ukms/scene/robot.hpp"
 
 namespace ukms {
@@ -108,6 +109,13 @@ Expected<PathSolution> solve_path(const WorkCell& cell, const Path& path, const 
   Expected<PathProblem> problem = resolve_path(cell, path, registry);
   if (!problem) return problem.error();
   return solve_path(*problem, options);
+}
+
+Expected<Program> make_program(const WorkCell& cell, const Path& path, const Registry& registry) {
+  Expected<PathProblem> problem = resolve_path(cell, path, registry);
+  if (!problem) return problem.error();
+  const PathSolution solution = solve_path(*problem);
+  return make_program(*problem, solution);
 }
 
 }  // namespace ukms
