@@ -29,14 +29,28 @@ std::size_t next_line(std::string_view s, const Line& l) {
   return nl == std::string_view::npos ? s.size() : nl + 1;
 }
 
-// Reads `text` (the item moved so its '-' is at column 0) on its own: one item
-// equal to `item`.
 bool same_yaml(const YAML::Node& a, const YAML::Node& b, int depth);
 
-bool reads_back(const std::string& text, const YAML::Node& item) {
+// The item reads back as `node` wherever the saver puts it: followed by another item
+// of its list, and as the last item of a list followed by a key further left. (A
+// last line such as "joint_" reads as a key at the end of a document but runs into
+// the next line anywhere else; found by fuzz-cell_yaml.)
+bool reads_back_in_context(const SourceItem& item, const YAML::Node& node) {
+  std::string followed_by_item;
+  append_item_at(followed_by_item, item, 0);
+  followed_by_item += "\n- 0\n";
+  std::string followed_by_key = "k:\n  ";
+  append_item_at(followed_by_key, item, 2);
+  followed_by_key += "\nz: 0\n";
   try {
-    const YAML::Node doc = YAML::Load(text);
-    return doc.IsSequence() && doc.size() == 1 && same_yaml(doc[0], item, 0);
+    const YAML::Node list = YAML::Load(followed_by_item);
+    if (!list.IsSequence() || list.size() != 2 || !same_yaml(list[0], node, 0) || !list[1].IsScalar() ||
+        list[1].Scalar() != "0")
+      return false;
+    const YAML::Node map = YAML::Load(followed_by_key);
+    if (!map.IsMap() || map.size() != 2) return false;
+    const YAML::Node k = map["k"], z = map["z"];
+    return k.IsSequence() && k.size() == 1 && same_yaml(k[0], node, 0) && z.IsScalar() && z.Scalar() == "0";
   } catch (const YAML::Exception&) {
     return false;
   }
@@ -168,10 +182,7 @@ std::vector<std::optional<SourceItem>> sequence_item_texts(std::string_view sour
 }
 
 std::optional<SourceItem> standalone(std::optional<SourceItem> item, const YAML::Node& node) {
-  if (!item) return std::nullopt;
-  std::string at_zero;
-  append_item_at(at_zero, *item, 0);
-  if (!reads_back(at_zero, node)) return std::nullopt;
+  if (!item || !reads_back_in_context(*item, node)) return std::nullopt;
   return item;
 }
 

@@ -27,9 +27,11 @@ struct SourceItem {
 std::vector<std::optional<SourceItem>> sequence_item_texts(std::string_view source,
                                                            const YAML::Node& sequence);
 
-/// `item` if its text, on its own, reads back as `node`'s data; nullopt when it does
-/// not (an alias to an anchor outside it, a tag directive, a layout the scan got
-/// wrong): the caller keeps the data then, not the text.
+/// `item` if its text, on its own, reads back as `node`'s data where the saver may put
+/// it (followed by another item, or by a key further left); nullopt when it does not
+/// (an alias to an anchor outside it, a tag directive, a last line that would run
+/// into the next one, a layout the scan got wrong): the caller keeps the data then,
+/// not the text.
 std::optional<SourceItem> standalone(std::optional<SourceItem> item, const YAML::Node& node);
 
 /// Appends `item` with its '-' at `column`: every line after the first moves by the

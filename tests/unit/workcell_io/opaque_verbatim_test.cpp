@@ -134,3 +134,19 @@ TEST_CASE("a renamed placeholder saves its data under the new name") {
   CHECK(again.scene.find("on belt").has_value() == false);  // inside the placeholder, not a scene node
   CHECK(work_cell_to_yaml(again) == saved);
 }
+
+// Found by fuzz-cell_yaml (corpus/cell_yaml/placeholder_last_line_runs_on.yaml): an
+// entry whose last line is a bare "joint_" reads as a key at the end of the file but
+// runs into the next line once the saver writes more after it.
+TEST_CASE("an entry whose last line would run into the next line is kept as data") {
+  const std::string yaml =
+      "ukms: 1\n"
+      "objects:\n"
+      "  - type: vendor.arm\n"
+      "    name: arm\n"
+      "    joint_";
+  WorkCell cell = parse_ok(yaml);
+  const std::string saved = work_cell_to_yaml(cell);
+  CHECK(saved.find("joint_: null") != std::string::npos);
+  CHECK(work_cell_to_yaml(parse_ok(saved)) == saved);
+}
