@@ -47,14 +47,24 @@ bool PathSolution::has_unreachable_target() const {
 
 JointVector joints_at(const PathSolution& solution, double t) {
   t = std::clamp(t, 0.0, solution.cycle_time_s);
-  JointVector q = solution.start_joints;
+  // The joints of the latest segment that has started, plus what earlier segments
+  // still blending into it have left to go (zones: their motions add up).
+  const SegmentMotion* latest = nullptr;
   for (const SegmentMotion& m : solution.segments) {
-    if (!m.executed) break;
-    if (t < m.start_time_s) break;
-    const double tau = t - m.start_time_s;
-    if (m.type == MoveType::joint) q = m.q0 + m.profile.position(tau) * (m.q1 - m.q0);
-    else q = cartesian_joints_at(m, tau);
-    if (tau <= m.duration_s) break;
+    if (!m.executed || t < m.start_time_s) break;
+    latest = &m;
+  }
+  if (!latest) return solution.start_joints;
+  auto position = [](const SegmentMotion& m, double tau) {
+    if (m.type == MoveType::joint) return JointVector(m.q0 + m.profile.position(tau) * (m.q1 - m.q0));
+    return cartesian_joints_at(m, tau);
+  };
+  JointVector q = position(*latest, t - latest->start_time_s);
+  for (const SegmentMotion* m = latest; m != solution.segments.data(); --m) {
+    const SegmentMotion& before = *(m - 1);
+    const double tau = t - before.start_time_s;
+    if (before.blend_s <= 0.0 || tau >= before.duration_s) break;
+    q += position(before, tau) - before.q1;
   }
   return q;
 }

@@ -56,6 +56,9 @@ struct SegmentMotion {
   MoveType type = MoveType::joint;
   bool executed = false;  ///< false from the first failing segment on: no timing
   double start_time_s = 0.0, duration_s = 0.0;
+  /// Zone blending: the next segment starts this long (s) before this one ends and
+  /// their motions add up meanwhile (0: the robot stops at the target).
+  double blend_s = 0.0;
   /// Joint moves: q(t) = q0 + (q1 - q0) profile.position(t - start) (profile over
   /// the fraction 0..1).
   JointVector q0, q1;

@@ -23,8 +23,14 @@
 // circular moves solve the inverse kinematics at every step (nearest to the
 // previous step), refine steps where joints jump, and time the path parameter with
 // the programmed TCP speed and the Cartesian acceleration, slowed wherever a joint
-// would exceed its maximum speed. Zones are not blended: the simulation stops at
-// every target (the cycle time is an upper bound for zoned paths).
+// would exceed its maximum speed.
+//
+// Zones: between two joint moves, a zone on the first one's target lets the second
+// start before the first ends, while the tool is inside the zone on both and for at
+// most the shorter of their ramps; the two motions add up meanwhile, so the robot
+// rounds the corner without stopping and every joint stays within its speed limit.
+// Zones of linear and circular moves are written by the exporters but not blended
+// here: the simulation stops at those targets (its cycle time is an upper bound).
 
 #include <vector>
 
