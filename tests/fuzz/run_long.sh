@@ -13,7 +13,10 @@ build=$(cd "$1" && pwd); name=$2; secs=${3:-0}
 src=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$build/logs/corpus-$name" "$build/logs/artifacts-$name"
 cd "$build/logs"
-export ASAN_OPTIONS=detect_leaks=1
+# malloc_context_size=10: ASan keeps every distinct allocation stack for good; with
+# the default 30 frames, yaml-cpp's recursion on nested inputs grew the process by
+# ~2 KB per execution (1 GB after 220,000) towards the 2 GB limit.
+export ASAN_OPTIONS=detect_leaks=1:malloc_context_size=10
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 date -u +"start %FT%TZ" > "fuzz-$name.log"
 status=0
