@@ -310,7 +310,20 @@ void Editor::learn_target() {
   if (target) {
     target->set_stored_joints(robot->chain(), robot->joints());
     target->set_robot(pendant_.robot);
-    if (pendant_.chosen_solution >= 0) target->set_pinned_configuration(configuration(robot->chain(), robot->joints()));
+    if (pendant_.chosen_solution >= 0) {
+      // A chosen solution is pinned whole: its A, E, W, and its turns where a joint's
+      // range holds more than one turn (else the turn is implied).
+      const Chain& chain = robot->chain();
+      target->set_pinned_configuration(configuration(chain, robot->joints()));
+      bool multi_turn = false;
+      for (const DhRow& r : chain.rows())
+        multi_turn = multi_turn || (r.type == JointType::revolute && r.max - r.min > 2 * kPi);
+      if (multi_turn) {
+        std::vector<int> turns;
+        for (int i = 0; i < chain.dof(); ++i) turns.push_back(turn_number(robot->joints()[i]));
+        target->set_pinned_turns(std::move(turns));
+      }
+    }
   }
   // Name like the thesis' target points: P1, P2, ...
   int k = 1;
