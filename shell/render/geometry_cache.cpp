@@ -29,6 +29,7 @@ bool visible_with_ancestors(const Scene& scene, NodeId n) {
 }  // namespace
 
 void GeometryCache::clear() {
+  last_sync_ = {};
   ++change_count_;
   ++layout_count_;
   meshes_.clear();
@@ -131,6 +132,11 @@ void GeometryCache::write_slot(ObjectSlot& s, const CachedMesh& c, const Colour&
 CacheUpdate GeometryCache::sync(const Scene& scene) {
   CacheUpdate update;
   ++sync_count_;
+  // Nothing changed since the last sync (the tree nor any object): skip the walk over
+  // every node, which costs milliseconds per frame in a 10,000-object cell.
+  const SyncStamp stamp{&scene, scene.revision(), Object3D::change_count()};
+  if (stamp == last_sync_) return update;
+  last_sync_ = stamp;
   const std::vector<NodeId> order = scene.preorder();
 
   // Pass 1: which nodes draw, their meshes and poses; does the layout still fit?

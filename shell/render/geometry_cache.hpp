@@ -147,6 +147,12 @@ class GeometryCache {
   std::uint64_t change_count_ = 0;
   std::uint64_t layout_count_ = 0;
   std::uint64_t sync_count_ = 0;
+  struct SyncStamp {
+    const Scene* scene = nullptr;
+    std::uint64_t scene_revision = 0, object_changes = 0;
+    bool operator==(const SyncStamp&) const = default;
+  };
+  SyncStamp last_sync_;  ///< what the last full sync saw
 };
 
 /// Colour to 8-bit RGBA, clamped.

@@ -1,11 +1,25 @@
 #include "ukms/scene/object.hpp"
 
 #include <array>
+#include <atomic>
 #include <cassert>
 
 #include "ukms/math/convention.hpp"
 
 namespace ukms {
+namespace {
+
+std::atomic<std::uint64_t> any_object_change{0};
+
+}  // namespace
+
+std::uint64_t Object3D::change_count() { return any_object_change.load(std::memory_order_relaxed); }
+
+void Object3D::touch() {
+  ++revision_;
+  any_object_change.fetch_add(1, std::memory_order_relaxed);
+}
+
 namespace {
 
 std::vector<PropertyInfo> common_properties() {

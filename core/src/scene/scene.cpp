@@ -1,6 +1,7 @@
 #include "ukms/scene/scene.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 
 #include "ukms/kinematics/forward.hpp"
@@ -25,7 +26,20 @@ struct Scene::Node {
 const Robot* as_robot(const Object3D& object) { return dynamic_cast<const Robot*>(&object); }
 Robot* as_robot(Object3D& object) { return dynamic_cast<Robot*>(&object); }
 
+namespace {
+
+std::uint64_t next_scene_revision() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
+
+}  // namespace
+
+// Called first by every mutator, also when it then refuses: a needless rebuild at worst.
+void Scene::changed() { revision_ = next_scene_revision(); }
+
 Scene::Scene() {
+  changed();
   auto root = std::make_unique<Node>();
   root->name = "world";
   root->object = std::make_unique<Group>();
@@ -34,8 +48,23 @@ Scene::Scene() {
 }
 
 Scene::~Scene() = default;
-Scene::Scene(Scene&&) noexcept = default;
-Scene& Scene::operator=(Scene&&) noexcept = default;
+Scene::Scene(Scene&& other) noexcept
+    : nodes_(std::move(other.nodes_)),
+      by_name_(std::move(other.by_name_)),
+      live_count_(other.live_count_),
+      stamp_counter_(other.stamp_counter_) {
+  changed();
+  other.changed();
+}
+Scene& Scene::operator=(Scene&& other) noexcept {
+  nodes_ = std::move(other.nodes_);
+  by_name_ = std::move(other.by_name_);
+  live_count_ = other.live_count_;
+  stamp_counter_ = other.stamp_counter_;
+  changed();
+  other.changed();
+  return *this;
+}
 
 Scene::Node& Scene::node(NodeId id) {
   assert(contains(id) && "Scene::node(): no such node");
@@ -61,6 +90,7 @@ Status check_link(const Object3D& parent, int link) {
 }  // namespace
 
 Expected<NodeId> Scene::add(ObjectPtr object, std::string name, NodeId parent, int parent_link) {
+  changed();
   if (!object) return Error{"no object to add"};
   if (name.empty()) return Error{"an object needs a name"};
   if (find(name)) return Error{"an object named '" + name + "' already exists"};
@@ -87,6 +117,7 @@ void Scene::remove_subtree(NodeId id) {
 }
 
 Status Scene::remove(NodeId id) {
+  changed();
   if (id == kRootNode) return Error{"the world node cannot be removed"};
   if (!contains(id)) return Error{"node does not exist"};
   auto& siblings = node(node(id).parent).children;
@@ -102,6 +133,7 @@ bool Scene::is_ancestor(NodeId maybe_ancestor, NodeId id) const {
 }
 
 Status Scene::attach(NodeId id, NodeId new_parent, int parent_link, bool keep_world_pose) {
+  changed();
   if (id == kRootNode) return Error{"the world node cannot be attached"};
   if (!contains(id) || !contains(new_parent)) return Error{"node does not exist"};
   if (is_ancestor(id, new_parent))
@@ -121,6 +153,7 @@ Status Scene::attach(NodeId id, NodeId new_parent, int parent_link, bool keep_wo
 }
 
 Status Scene::rename(NodeId id, std::string name) {
+  changed();
   if (!contains(id)) return Error{"node does not exist"};
   if (name.empty()) return Error{"an object needs a name"};
   if (auto other = find(name); other && *other != id)
@@ -132,6 +165,7 @@ Status Scene::rename(NodeId id, std::string name) {
 }
 
 Status Scene::reorder(NodeId id, std::size_t index) {
+  changed();
   if (id == kRootNode || !contains(id)) return Error{"node does not exist"};
   auto& siblings = node(node(id).parent).children;
   if (index >= siblings.size()) return Error{"sibling index out of range"};
@@ -141,6 +175,7 @@ Status Scene::reorder(NodeId id, std::size_t index) {
 }
 
 ObjectPtr Scene::replace_object(NodeId id, ObjectPtr object) {
+  changed();
   assert(object && "Scene::replace_object(): null object");
   Node& n = node(id);
   std::swap(n.object, object);

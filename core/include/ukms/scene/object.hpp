@@ -64,11 +64,14 @@ class Object3D {
   /// Bumped on every change; the scene's world-transform cache and the renderer's
   /// mesh cache use it.
   std::uint64_t revision() const { return revision_; }
+  /// Grows with every change of any object (every touch, in every scene). A cache
+  /// over many objects that sees the value it saw last knows that none changed.
+  static std::uint64_t change_count();
 
  protected:
   Object3D() = default;
   /// Call after a change made outside `set` (e.g. a robot's joints).
-  void touch() { ++revision_; }
+  void touch();
   /// Call when do_properties() would now return a different list (e.g. a robot's
   /// joint count, and so the size of its joint lists, changed). Declarations are
   /// cached per object: do_properties() runs again only after this call.

@@ -61,6 +61,10 @@ class Scene {
   std::vector<NodeId> preorder() const;
   /// Number of nodes, root excluded.
   std::size_t size() const { return live_count_; }
+  /// Changes with every change of the tree (add, remove, attach, rename, reorder,
+  /// replace_object, a move into this scene) and differs between scenes. Equal to a
+  /// value seen before, with Object3D::change_count() equal too: nothing changed.
+  std::uint64_t revision() const { return revision_; }
 
   /// world_T_object of a node (mm). Cached; recomputed along the path to the root
   /// only where an object's revision changed.
@@ -87,6 +91,8 @@ class Scene {
   std::unordered_map<std::string, NodeId> by_name_;
   std::size_t live_count_ = 0;
   mutable std::uint64_t stamp_counter_ = 0;
+  std::uint64_t revision_ = 0;
+  void changed();  ///< a new revision
 };
 
 /// The robot that a node is, or nullptr.
