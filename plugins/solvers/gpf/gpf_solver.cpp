@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 #include <string>
+#include <type_traits>
 
 #include "gpf_ik.hpp"
 #include "gpf_model.hpp"
@@ -53,40 +54,28 @@ std::string reach_message(const GpfSolutions& raw) {
   return std::to_string(count) + " of 8 solutions; " + msg;
 }
 
-// The model of the chain last solved on this thread, rebuilt when the geometry differs:
-// path tracking solves one chain thousands of times, and building a model (checks, an
-// atan2, six angle wraps, a pose inverse) costs ~1,100 instructions, half a nearest solve.
-// Keyed by what make_gpf_model reads: the DH rows (limits aside) and the tool.
-class ModelCache {
- public:
-  const Expected<GpfModel>& get(const Chain& chain) {
-    if (!model_ || !same_geometry(chain)) {
-      rows_.assign(chain.rows().begin(), chain.rows().end());
-      tool_ = chain.flange_T_tool();
-      model_ = make_gpf_model(chain);
-    }
-    return *model_;
-  }
-
- private:
-  bool same_geometry(const Chain& chain) const {
-    if (static_cast<std::size_t>(chain.dof()) != rows_.size()) return false;
-    for (std::size_t i = 0; i < rows_.size(); ++i) {
-      const DhRow& a = chain.row(static_cast<int>(i));
-      const DhRow& b = rows_[i];
-      if (a.type != b.type || a.theta != b.theta || a.d != b.d || a.a != b.a || a.alpha != b.alpha) return false;
-    }
-    return chain.flange_T_tool().matrix() == tool_.matrix();
-  }
-
-  std::vector<DhRow> rows_;
-  Pose tool_ = Pose::Identity();
-  std::optional<Expected<GpfModel>> model_;
+// The model of the chain last solved on this thread: path tracking solves one chain
+// thousands of times, and building a model (checks, an atan2, six angle wraps, a pose
+// inverse) costs ~1,100 instructions, half a nearest solve. Keyed by Chain::model_id,
+// which only copies of one chain share. Trivially destructible on purpose: a
+// thread_local with a destructor would keep this library from unloading
+// (sdk/AUTHOR_GUIDE.md, ABI rules).
+struct LastModel {
+  std::uint64_t chain = 0;  // 0: none (model ids start at 1)
+  GpfModel model;
 };
+static_assert(std::is_trivially_destructible_v<LastModel>);
 
-const Expected<GpfModel>& model_of(const Chain& chain) {
-  thread_local ModelCache cache;  // per thread: solvers are called from several at once
-  return cache.get(chain);
+/// The chain's model, or nullptr when it is not a GPF chain.
+const GpfModel* model_of(const Chain& chain) {
+  thread_local LastModel last;  // per thread: solvers are called from several at once
+  if (last.chain != chain.model_id()) {
+    Expected<GpfModel> model = make_gpf_model(chain);
+    if (!model) return nullptr;
+    last.model = *model;
+    last.chain = chain.model_id();
+  }
+  return &last.model;
 }
 
 // The nearest search's query, or false when the options leave it to the core: no seed,
@@ -123,10 +112,10 @@ class GpfSolver final : public IkSolver {
 
   IkResult do_solve(const Chain& chain, const Pose& base_T_tool, const IkOptions& options) const override {
     IkResult result;
-    const Expected<GpfModel>& model = model_of(chain);
+    const GpfModel* model = model_of(chain);
     if (!model) {
       result.status = IkStatus::unsupported;
-      result.message = model.error().message;
+      result.message = make_gpf_model(chain).error().message;
       return result;
     }
     GpfSeed seed;
