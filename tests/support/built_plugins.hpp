@@ -7,7 +7,8 @@
 
 namespace ukms::test {
 
-inline const Registry& built_plugins() {
+/// Mutable for the callers that need it (the headless shell takes a Registry&).
+inline Registry& built_plugins() {
   static Registry* registry = [] {
     auto* r = new Registry();  // never destroyed: lives as long as the test process
     PluginSearch search;

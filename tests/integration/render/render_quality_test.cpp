@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "built_plugins.hpp"
 #include "render/gl_api.hpp"
 #include "render/image.hpp"
 #include "render/mesh_lod.hpp"
@@ -20,18 +21,8 @@ using namespace ukms;
 
 namespace {
 
-Registry& plugins() {
-  static Registry registry;
-  static const bool discovered = [] {
-    registry.discover({.directories = {UKMS_PLUGIN_DIR}, .default_locations = false});
-    return true;
-  }();
-  (void)discovered;
-  return registry;
-}
-
 ObjectPtr make(const char* type, std::initializer_list<std::pair<const char*, double>> values) {
-  auto o = plugins().create_object(type);
+  auto o = test::built_plugins().create_object(type);
   REQUIRE_MESSAGE(o, (o ? "" : o.error().message));
   for (auto [key, v] : values) REQUIRE((*o)->set(key, v));
   return std::move(*o);

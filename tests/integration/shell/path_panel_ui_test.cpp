@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "built_plugins.hpp"
 #include "gui/headless_shell.hpp"
 #include "scratch_dir.hpp"
 #include "ukms/io/cell_path.hpp"
@@ -17,16 +18,6 @@ namespace fs = std::filesystem;
 using namespace ukms;
 
 namespace {
-
-Registry& plugins() {
-  static Registry registry;
-  static const bool discovered = [] {
-    registry.discover({.directories = {UKMS_PLUGIN_DIR}, .default_locations = false});
-    return true;
-  }();
-  (void)discovered;
-  return registry;
-}
 
 std::string case_study_one_text() {
   std::ifstream in(fs::path(UKMS_SOURCE_DIR) / "examples" / "case_study_1.yaml");
@@ -75,7 +66,7 @@ void check_joints(const JointVector& got, const JointVector& want) {
 }
 
 std::unique_ptr<gui::HeadlessShell> shell_with_paths_open(const fs::path& file) {
-  auto made = gui::HeadlessShell::create(plugins(), 1280, 900);
+  auto made = gui::HeadlessShell::create(test::built_plugins(), 1280, 900);
   REQUIRE_MESSAGE(made, (made ? "" : made.error().message));
   gui::HeadlessShell& shell = **made;
   REQUIRE(shell.editor().open(file));
@@ -128,7 +119,7 @@ TEST_CASE("path panel: reorder, rename, delete, move type and speed reach the sa
   REQUIRE(shell.click("menu.file"));
   REQUIRE(shell.click("menu.file.save"));
   {
-    auto saved = load_work_cell(file, plugins());
+    auto saved = load_work_cell(file, test::built_plugins());
     REQUIRE_MESSAGE(saved, (saved ? "" : saved.error().message));
     const Path* path = saved->find_path("cube edge");
     REQUIRE(path != nullptr);
@@ -157,7 +148,7 @@ TEST_CASE("simulation: step and play move the robot along the solved trajectory,
   const JointVector start = robot_joints(editor);
 
   // What the path module itself says about this path.
-  auto direct = solve_path(editor.document().cell(), the_path(editor), plugins());
+  auto direct = solve_path(editor.document().cell(), the_path(editor), test::built_plugins());
   REQUIRE_MESSAGE(direct, (direct ? "" : direct.error().message));
   REQUIRE(direct->complete());
   REQUIRE(direct->targets.size() == 7);
@@ -228,7 +219,7 @@ TEST_CASE("simulation: a target out of reach is listed as a finding, as the path
   auto owned = shell_with_paths_open(file);
   gui::HeadlessShell& shell = *owned;
   gui::Editor& editor = shell.editor();
-  auto direct = solve_path(editor.document().cell(), the_path(editor), plugins());
+  auto direct = solve_path(editor.document().cell(), the_path(editor), test::built_plugins());
   REQUIRE(direct);
   REQUIRE_FALSE(direct->complete());
   REQUIRE_FALSE(direct->findings.empty());

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "built_plugins.hpp"
 #include "gui/headless_shell.hpp"
 #include "test_chains.hpp"
 #include "ukms/scene/robot.hpp"
@@ -17,16 +18,6 @@ namespace fs = std::filesystem;
 using namespace ukms;
 
 namespace {
-
-Registry& plugins() {
-  static Registry registry;
-  static const bool discovered = [] {
-    registry.discover({.directories = {UKMS_PLUGIN_DIR}, .default_locations = false});
-    return true;
-  }();
-  (void)discovered;
-  return registry;
-}
 
 /// The table the wizard drew, as numbers: theta, d, a, alpha per joint (deg, mm).
 std::vector<std::array<double, 4>> shown_dh(const gui::Editor& editor) {
@@ -70,7 +61,7 @@ void type_lengths(gui::HeadlessShell& shell, const std::vector<std::pair<const c
 }
 
 Chain case_study_one_chain() {
-  auto cell = load_work_cell(fs::path(UKMS_SOURCE_DIR) / "examples" / "case_study_1.yaml", plugins());
+  auto cell = load_work_cell(fs::path(UKMS_SOURCE_DIR) / "examples" / "case_study_1.yaml", test::built_plugins());
   REQUIRE_MESSAGE(cell, (cell ? "" : cell.error().message));
   return as_robot(cell->scene.object(*cell->robot_node()))->chain();
 }
@@ -78,7 +69,7 @@ Chain case_study_one_chain() {
 }  // namespace
 
 TEST_CASE("GPF wizard: code 12223442516272 and Table 5.1's lengths give case study one's DH table") {
-  auto made = gui::HeadlessShell::create(plugins(), 1280, 900);
+  auto made = gui::HeadlessShell::create(test::built_plugins(), 1280, 900);
   REQUIRE_MESSAGE(made, (made ? "" : made.error().message));
   gui::HeadlessShell& shell = **made;
   gui::Editor& editor = shell.editor();

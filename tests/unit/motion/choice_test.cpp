@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include "fixture.hpp"
+#include "test_chains.hpp"
 #include "ukms/kinematics/forward.hpp"
 #include "ukms/motion/program_builder.hpp"
 #include "ukms/motion/solution_choice.hpp"
@@ -8,30 +9,20 @@
 using namespace ukms;
 using namespace ukms::test;
 
-namespace {
-
-JointVector deg3(double a, double b, double c) {
-  JointVector q(3);
-  q << deg_to_rad(a), deg_to_rad(b), deg_to_rad(c);
-  return q;
-}
-
-}  // namespace
-
 TEST_CASE("choice: the first target starts from the current joints, then from the previous target") {
   PlanarCell c;
   const Chain& chain = c.arm().chain();
   // Both targets have an elbow-up and an elbow-down solution.
-  c.target("A", forward_kinematics(chain, deg3(20, 70, -40)));
-  c.target("B", forward_kinematics(chain, deg3(40, 50, -30)));
+  c.target("A", forward_kinematics(chain, joints_deg({20, 70, -40})));
+  c.target("B", forward_kinematics(chain, joints_deg({40, 50, -30})));
   SUBCASE("elbow positive now: stays positive") {
     c.set_joints_deg(0, 45, 0);
     const PathSolution s = c.solve(c.path({{"A", MoveType::joint}, {"B", MoveType::joint}}));
     REQUIRE(s.complete());
     CHECK(s.targets[0].rule == ChoiceRule::nearest_current);
     CHECK(s.targets[1].rule == ChoiceRule::nearest_previous);
-    CHECK(s.targets[0].joints.isApprox(deg3(20, 70, -40), 1e-9));
-    CHECK(s.targets[1].joints.isApprox(deg3(40, 50, -30), 1e-9));
+    CHECK(s.targets[0].joints.isApprox(joints_deg({20, 70, -40}), 1e-9));
+    CHECK(s.targets[1].joints.isApprox(joints_deg({40, 50, -30}), 1e-9));
     CHECK(s.targets[0].solutions == 2);
     CHECK(s.targets[0].explanation.find("current joints") != std::string::npos);
     CHECK(s.targets[1].explanation.find("previous target") != std::string::npos);
@@ -50,8 +41,8 @@ TEST_CASE("choice: solutions outside the limits are not chosen; none inside is u
   SUBCASE("the nearer one is outside") {
     // Joint 1 at most 30 deg: the elbow-negative solution of A has q1 > 30.
     const Chain chain = planar_chain(-kPi, deg_to_rad(30));
-    const Pose a = forward_kinematics(chain, deg3(20, 70, -40));
-    const SolutionChoice pick = choose_solution(solver, chain, a, deg3(60, -50, 0), false, {});
+    const Pose a = forward_kinematics(chain, joints_deg({20, 70, -40}));
+    const SolutionChoice pick = choose_solution(solver, chain, a, joints_deg({60, -50, 0}), false, {});
     REQUIRE(pick.found);
     CHECK(pick.solution.joints[1] > 0);
     CHECK(pick.solutions == 2);
@@ -59,15 +50,15 @@ TEST_CASE("choice: solutions outside the limits are not chosen; none inside is u
   }
   SUBCASE("both are outside") {
     const Chain chain = planar_chain(-kPi, deg_to_rad(10));
-    const Pose a = forward_kinematics(chain, deg3(20, 70, -40));
-    const SolutionChoice pick = choose_solution(solver, chain, a, deg3(0, 0, 0), true, {});
+    const Pose a = forward_kinematics(chain, joints_deg({20, 70, -40}));
+    const SolutionChoice pick = choose_solution(solver, chain, a, joints_deg({0, 0, 0}), true, {});
     CHECK_FALSE(pick.found);
     CHECK(pick.failure == FindingKind::unreachable);
     CHECK(pick.explanation == "all 2 solutions are outside the joint limits (joint 1)");
   }
   SUBCASE("out of reach") {
     const Chain chain = planar_chain();
-    const SolutionChoice pick = choose_solution(solver, chain, planar_pose(2000, 0), deg3(0, 0, 0), true, {});
+    const SolutionChoice pick = choose_solution(solver, chain, planar_pose(2000, 0), joints_deg({0, 0, 0}), true, {});
     CHECK_FALSE(pick.found);
     CHECK(pick.explanation == "no solution: the wrist point is out of reach");
   }
@@ -77,7 +68,7 @@ TEST_CASE("choice: a pin that no solution has refuses the target with a reason")
   PlanarCell c;
   const Chain& chain = c.arm().chain();
   auto t = std::make_unique<Target>();
-  t->set_origin(forward_kinematics(chain, deg3(20, 70, -40)));
+  t->set_origin(forward_kinematics(chain, joints_deg({20, 70, -40})));
   Configuration pin;
   pin.wrist = -1;  // a planar arm has no wrist indicator: nothing can match
   t->set_pinned_configuration(pin);
@@ -188,10 +179,10 @@ TEST_CASE("make_program: the chosen joints, poses, speeds and zones of every mov
 TEST_CASE("choice: pinned turns put a joint of more than one turn where the pin says, or refuse with a reason") {
   const IkSolver& solver = PlanarSolver();
   const Chain chain = planar_chain(deg_to_rad(-400), deg_to_rad(400));
-  const Pose a = forward_kinematics(chain, deg3(20, 70, -40));
-  const JointVector near_zero = deg3(0, 60, -30);
+  const Pose a = forward_kinematics(chain, joints_deg({20, 70, -40}));
+  const JointVector near_zero = joints_deg({0, 60, -30});
   SUBCASE("free: the turn nearest the reference") {
-    const SolutionChoice pick = choose_solution(solver, chain, a, deg3(350, 60, -30), false, {});
+    const SolutionChoice pick = choose_solution(solver, chain, a, joints_deg({350, 60, -30}), false, {});
     REQUIRE(pick.found);
     CHECK(rad_to_deg(pick.solution.joints[0]) == doctest::Approx(380));
   }
@@ -220,9 +211,9 @@ TEST_CASE("choice: pinned turns put a joint of more than one turn where the pin 
 TEST_CASE("path: a linear move cannot change the turns a target pins; a joint move can") {
   PlanarCell c(planar_chain(deg_to_rad(-400), deg_to_rad(400)));
   const Chain& chain = c.arm().chain();
-  c.target("A", forward_kinematics(chain, deg3(20, 70, -40)));
+  c.target("A", forward_kinematics(chain, joints_deg({20, 70, -40})));
   auto b = std::make_unique<Target>();
-  b->set_origin(forward_kinematics(chain, deg3(25, 65, -40)));
+  b->set_origin(forward_kinematics(chain, joints_deg({25, 65, -40})));
   b->set_pinned_turns({1, 0, 0});
   REQUIRE(c.cell.scene.add(std::move(b), "B", c.robot, 0));
   c.set_joints_deg(0, 60, -30);

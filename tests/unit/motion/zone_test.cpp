@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include "fixture.hpp"
+#include "test_chains.hpp"
 #include "ukms/kinematics/forward.hpp"
 
 using namespace ukms;
@@ -10,15 +11,9 @@ using namespace ukms::test;
 
 namespace {
 
-JointVector deg3(double a, double b, double c) {
-  JointVector q(3);
-  q << deg_to_rad(a), deg_to_rad(b), deg_to_rad(c);
-  return q;
-}
-
 struct ThreeTargets {
   PlanarCell c;
-  JointVector qa = deg3(30, 60, -40), qb = deg3(70, 20, -10), qc = deg3(100, 10, 30);
+  JointVector qa = joints_deg({30, 60, -40}), qb = joints_deg({70, 20, -10}), qc = joints_deg({100, 10, 30});
   ThreeTargets() {
     c.set_joints_deg(0, 90, 0);
     REQUIRE(c.arm().set("max_speed", std::vector<double>{180, 90, 360}));
