@@ -62,8 +62,7 @@ void settle_wrist_split(const Chain& chain, IkSolution& s, const JointVector& re
         pose_distance(forward_kinematics(chain, q), target).orientation_rad > 1e-9)
       return;
     s.joints = q;
-    s.flags &= ~kOutsideLimits;
-    s.joints_outside_limits.clear();
+    flag_joint_limits(chain, s);
     s.configuration.wrist = c.wrist;
     s.configuration.turns = c.turns;
     return;
@@ -80,13 +79,7 @@ void apply_turns(const Chain& chain, IkSolution& s, const std::vector<int>& turn
     s.joints[i] += shift * 2 * kPi;
   }
   s.configuration.turns = configuration(chain, s.joints).turns;
-  s.joints_outside_limits.clear();
-  for (int i = 0; i < s.joints.size(); ++i) {
-    const DhRow& r = chain.row(i);
-    if (s.joints[i] < r.min - 1e-9 || s.joints[i] > r.max + 1e-9) s.joints_outside_limits.push_back(i);
-  }
-  if (s.joints_outside_limits.empty()) s.flags &= ~kOutsideLimits;
-  else s.flags |= kOutsideLimits;
+  flag_joint_limits(chain, s);
 }
 
 }  // namespace

@@ -33,15 +33,6 @@ void wrap_into_limits(const Chain& chain, JointVector& q, const JointVector* ref
   }
 }
 
-void flag_limits(const Chain& chain, IkSolution& s) {
-  s.joints_outside_limits.clear();
-  for (int i = 0; i < s.joints.size(); ++i)
-    if (s.joints[i] < chain.row(i).min - 1e-9 || s.joints[i] > chain.row(i).max + 1e-9)
-      s.joints_outside_limits.push_back(i);
-  if (s.joints_outside_limits.empty()) s.flags &= ~kOutsideLimits;
-  else s.flags |= kOutsideLimits;
-}
-
 // Every equivalent turn of each revolute joint within the limits (at most 64 per solution).
 std::vector<IkSolution> expand_turns(const Chain& chain, const IkSolution& s) {
   std::vector<IkSolution> out{s};
@@ -86,6 +77,15 @@ std::vector<std::string> flag_names(std::uint32_t flags) {
   if (flags & kElbowSingular) out.emplace_back("elbow_singular");
   if (flags & kOutsideLimits) out.emplace_back("outside_limits");
   return out;
+}
+
+void flag_joint_limits(const Chain& chain, IkSolution& s) {
+  s.joints_outside_limits.clear();
+  for (int i = 0; i < s.joints.size(); ++i)
+    if (s.joints[i] < chain.row(i).min - 1e-9 || s.joints[i] > chain.row(i).max + 1e-9)
+      s.joints_outside_limits.push_back(i);
+  if (s.joints_outside_limits.empty()) s.flags &= ~kOutsideLimits;
+  else s.flags |= kOutsideLimits;
 }
 
 double joint_distance(const JointVector& a, const JointVector& b, const std::vector<double>& weights) {
@@ -178,13 +178,13 @@ IkResult IkSolver::solve(const Chain& chain, const Pose& base_T_tool, const IkOp
       if (c.wrist != 0) s.configuration.wrist = c.wrist;
       s.configuration.turns = c.turns;
     }
-    flag_limits(chain, s);
+    flag_joint_limits(chain, s);
   }
   if (options.all_turns) {
     std::vector<IkSolution> expanded;
     for (const IkSolution& s : checked)
       for (IkSolution& t : expand_turns(chain, s)) {
-        flag_limits(chain, t);
+        flag_joint_limits(chain, t);
         t.configuration.turns = configuration(chain, t.joints).turns;
         expanded.push_back(std::move(t));
       }

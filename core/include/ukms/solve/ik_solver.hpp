@@ -54,6 +54,11 @@ class IkSolver {
                             const IkOptions& options) const = 0;
 };
 
+/// Sets `s.joints_outside_limits` and the kOutsideLimits flag from the chain's joint
+/// limits (1e-9 tolerance). The solve wrapper does this for every solution; call it
+/// again after changing a solution's joints.
+void flag_joint_limits(const Chain& chain, IkSolution& s);
+
 /// Weighted joint distance: sqrt(sum w_i (a_i - b_i)^2); empty weights mean 1.
 double joint_distance(const JointVector& a, const JointVector& b, const std::vector<double>& weights);
 
