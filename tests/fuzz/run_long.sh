@@ -1,26 +1,36 @@
 #!/bin/sh
 # The long fuzz run of one target (issue 5: at least 10 million executions):
-#   tests/fuzz/run_long.sh BUILD_DIR NAME [MAX_SECONDS]
+#   tests/fuzz/run_long.sh BUILD_DIR NAME [MAX_SECONDS] [WORKERS]
 # BUILD_DIR is a clang build with -DUKMS_BUILD_FUZZ=ON -DUKMS_SANITIZE=address,undefined
 # (see CMakeLists.txt here: every target gets -fsanitize=address,undefined
 # -fno-sanitize-recover=all, so a UBSan finding aborts). New inputs go to
 # BUILD_DIR/logs/corpus-NAME, the seed corpus in the tree is read only; findings to
 # BUILD_DIR/logs/artifacts-NAME/; the log, with libFuzzer's final stats and
 # /usr/bin/time -v (wall time, peak RSS), to BUILD_DIR/logs/fuzz-NAME.log.
-# Run one target at a time on a shared machine.
+# WORKERS > 1 runs libFuzzer's fork mode (one process per worker, the runs counted
+# over all of them). Run one target at a time on a shared machine, under nice so that
+# interactive work keeps the cores it needs.
 set -e
-build=$(cd "$1" && pwd); name=$2; secs=${3:-0}
+build=$(cd "$1" && pwd); name=$2; secs=${3:-0}; workers=${4:-1}
 src=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$build/logs/corpus-$name" "$build/logs/artifacts-$name"
 cd "$build/logs"
 # malloc_context_size=10: ASan keeps every distinct allocation stack for good; with
 # the default 30 frames, yaml-cpp's recursion on nested inputs grew the process by
-# ~2 KB per execution (1 GB after 220,000) towards the 2 GB limit.
-export ASAN_OPTIONS=detect_leaks=1:malloc_context_size=10
+# ~2 KB per execution (1 GB after 220,000) towards the 2 GB limit. The long run keeps
+# no allocation stacks at all (0), a sixth faster and a fifth of the memory; a finding
+# keeps its reproducer in artifacts-NAME/, and tests/fuzz/replay (or the fuzz binary
+# with the file as argument and the default ASAN_OPTIONS) prints the full stacks.
+export ASAN_OPTIONS=detect_leaks=1:malloc_context_size=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 date -u +"start %FT%TZ" > "fuzz-$name.log"
 status=0
-/usr/bin/time -v "$build/bin/fuzz-$name" -runs=10000000 -max_total_time="$secs" -max_len=8192 -timeout=10 \
+fork=""
+[ "$workers" -gt 1 ] && fork="-fork=$workers"
+# -entropic=0: over the grown corpus, entropic scheduling's feature-frequency
+# bookkeeping took a third of the time (perf); the mutations are the same.
+/usr/bin/time -v "$build/bin/fuzz-$name" $fork -runs=10000000 -max_total_time="$secs" -max_len=8192 -timeout=10 \
+  -entropic=0 \
   -rss_limit_mb=2048 -detect_leaks=1 -seed=1 -print_final_stats=1 -artifact_prefix="artifacts-$name/" \
   "corpus-$name" "$src/corpus/$name" >> "fuzz-$name.log" 2>&1 || status=$?
 echo "exit $status" >> "fuzz-$name.log"

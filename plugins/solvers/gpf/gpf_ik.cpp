@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "ukms/base/cpu_dispatch.hpp"
 #include "ukms/math/fast_atan2.hpp"
 #include "ukms/solve/ik_result.hpp"
 
@@ -417,6 +418,7 @@ bool clearly_farther(double b2, double a2) {
 
 }  // namespace
 
+UKMS_CPU_DISPATCH
 void solve(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& seed, double reach_tolerance_mm,
            GpfSolutions& out) {
   reset(out);
@@ -440,6 +442,7 @@ void solve(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& seed, doub
   }
 }
 
+UKMS_CPU_DISPATCH
 bool solve_nearest(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& seed, const NearestQuery& n,
                    double reach_tolerance_mm, GpfSolutions& out) {
   reset(out);
