@@ -3,6 +3,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "ukms/base/cpu_dispatch.hpp"
+
 namespace ukms {
 namespace {
 
@@ -15,6 +17,8 @@ struct SinCos {
   double s, c;
 };
 
+// Inlined into each public function, so that each is compiled whole for every target of
+// UKMS_CPU_DISPATCH (path tracking runs link_frames every step).
 #define UKMS_FK_INLINE inline __attribute__((always_inline))
 
 UKMS_FK_INLINE SinCos sin_cos(double x) {
@@ -80,7 +84,7 @@ struct Frame {
   }
 
   /// This frame times a fixed transform T (e.g. flange_T_tool), as a pose.
-  Pose times(const Pose& T) const {
+  UKMS_FK_INLINE Pose times(const Pose& T) const {
     Pose out;
     out.matrix().row(3) << 0, 0, 0, 1;
     const auto& m = T.matrix();
@@ -89,7 +93,7 @@ struct Frame {
     return out;
   }
 
-  Pose pose() const {
+  UKMS_FK_INLINE Pose pose() const {
     Pose out;
     out.matrix().row(3) << 0, 0, 0, 1;
     out.linear().col(0) = x;
@@ -100,11 +104,11 @@ struct Frame {
   }
 };
 
-Frame identity_frame() {
+UKMS_FK_INLINE Frame identity_frame() {
   return {Vector3::UnitX(), Vector3::UnitY(), Vector3::UnitZ(), Vector3::Zero()};
 }
 
-Frame flange_frame(const Chain& chain, const JointVector& q) {
+UKMS_FK_INLINE Frame flange_frame(const Chain& chain, const JointVector& q) {
   // The sines and cosines first: they do not depend on each other, so they run at
   // full throughput; the frame product after them is one dependent chain.
   const int n = chain.dof();
@@ -123,16 +127,19 @@ Frame flange_frame(const Chain& chain, const JointVector& q) {
 
 }  // namespace
 
+UKMS_CPU_DISPATCH
 Pose forward_kinematics_flange(const Chain& chain, const JointVector& q) {
   assert(q.size() == chain.dof() && "forward_kinematics(): joint count differs from the chain");
   return flange_frame(chain, q).pose();
 }
 
+UKMS_CPU_DISPATCH
 Pose forward_kinematics(const Chain& chain, const JointVector& q) {
   assert(q.size() == chain.dof() && "forward_kinematics(): joint count differs from the chain");
   return flange_frame(chain, q).times(chain.flange_T_tool());
 }
 
+UKMS_CPU_DISPATCH
 void link_frames(const Chain& chain, const JointVector& q, std::vector<Pose>& out) {
   assert(q.size() == chain.dof() && "link_frames(): joint count differs from the chain");
   out.resize(static_cast<std::size_t>(chain.dof()) + 2);
@@ -145,6 +152,7 @@ void link_frames(const Chain& chain, const JointVector& q, std::vector<Pose>& ou
   out.back() = f.times(chain.flange_T_tool());
 }
 
+UKMS_CPU_DISPATCH
 Pose dh_transform(const Chain& chain, int i, double q) {
   Frame f = identity_frame();
   f.apply(chain, i, q);

@@ -95,6 +95,7 @@ class Tracker {
     first.s = 0.0;
     first.q = start;
     first.measures = measures_at(problem_.chain, start);
+    first.outside_joint = problem_.chain.first_joint_outside_limits(start);
     result_.samples.push_back(first);
     for (Measure m : kMeasures)
       if (sign_of(value_of(first.measures, m)) != 0) last_signed_[static_cast<int>(m)] = 0;
@@ -120,8 +121,10 @@ class Tracker {
       if (why) *why = r.message.empty() ? std::string(to_string(r.status)) : r.message;
       return false;
     }
+    const IkSolution& nearest = r.solutions.front();
     out.s = s;
-    out.q = r.solutions.front().joints;
+    out.q = nearest.joints;
+    out.outside_joint = nearest.joints_outside_limits.empty() ? -1 : nearest.joints_outside_limits.front();
     link_frames(problem_.chain, out.q, frames_);
     const Pose& reached = frames_.back();
     const double position_error = (reached.translation() - target.translation()).norm();
@@ -142,7 +145,12 @@ class Tracker {
       return false;
     }
     int jump_joint = 0;
-    const double jump = (to.q - from.q).cwiseAbs().maxCoeff(&jump_joint);
+    double jump = 0.0;
+    for (int i = 0; i < to.q.size(); ++i)  // a plain loop: Eigen's maxCoeff(&index) is a call per step
+      if (const double d = std::abs(to.q[i] - from.q[i]); d > jump) {
+        jump = d;
+        jump_joint = i;
+      }
     if (jump > options_.max_joint_step) {
       if (depth < options_.max_refinement_depth) {
         const double mid = 0.5 * (from.s + s);
@@ -166,8 +174,8 @@ class Tracker {
         }
       }
     }
-    if (const int j = problem_.chain.first_joint_outside_limits(to.q); j >= 0) {
-      report_limit(from, s, j);
+    if (to.outside_joint >= 0) {
+      report_limit(from, s, to.outside_joint);
       return false;
     }
     result_.samples.push_back(to);
@@ -237,7 +245,7 @@ class Tracker {
     for (int i = 0; i < kBisections; ++i) {
       const double mid = 0.5 * (lo.s + hi);
       if (!evaluate(mid, lo.q, probe)) break;
-      if (problem_.chain.first_joint_outside_limits(probe.q) < 0) lo = probe;
+      if (probe.outside_joint < 0) lo = probe;
       else hi = mid;
     }
     const DhRow& row = problem_.chain.row(joint);

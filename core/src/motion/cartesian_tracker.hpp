@@ -15,6 +15,7 @@ struct TrackedSample {
   double s = 0.0;
   JointVector q;
   SingularityMeasures measures;
+  int outside_joint = -1;  ///< the first joint of q outside its limits (the solver's flag), or -1
 };
 
 struct TrackResult {

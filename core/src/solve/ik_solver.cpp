@@ -21,6 +21,9 @@ void wrap_into_limits(const Chain& chain, JointVector& q, const JointVector* ref
     if (r.type != JointType::revolute) continue;
     const bool inside = q[i] >= r.min - 1e-9 && q[i] <= r.max + 1e-9;
     if (inside && !reference) continue;
+    // Already the turn nearest the reference, and inside: nothing to do (the common case
+    // of path tracking, every step; saves three libm calls per joint).
+    if (inside && std::abs(q[i] - (*reference)[i]) < kPi) continue;
     // Candidates q + k 2pi inside [min, max]; keep the one nearest the reference (0
     // without one). The distance is convex in k, so the nearest k is the rounded
     // unconstrained one, clamped to the range.
@@ -81,8 +84,9 @@ std::vector<std::string> flag_names(std::uint32_t flags) {
 
 void flag_joint_limits(const Chain& chain, IkSolution& s) {
   s.joints_outside_limits.clear();
-  for (int i = 0; i < s.joints.size(); ++i)
-    if (s.joints[i] < chain.row(i).min - 1e-9 || s.joints[i] > chain.row(i).max + 1e-9)
+  const DhRow* rows = chain.rows().data();
+  for (int i = 0, n = static_cast<int>(s.joints.size()); i < n; ++i)
+    if (const double q = s.joints[i]; q < rows[i].min - 1e-9 || q > rows[i].max + 1e-9)
       s.joints_outside_limits.push_back(i);
   if (s.joints_outside_limits.empty()) s.flags &= ~kOutsideLimits;
   else s.flags |= kOutsideLimits;
@@ -151,13 +155,17 @@ IkResult IkSolver::solve(const Chain& chain, const Pose& base_T_tool, const IkOp
     return fail(IkStatus::unsupported, "solver '" + std::string(id()) + "' does not serve this chain: " + s.reason);
   }
 
+  // From here on every return is `result` itself, which the compiler then builds in the
+  // caller's storage (path tracking calls this every step).
   IkResult result;
   try {
     result = do_solve(chain, base_T_tool, options);
   } catch (const std::exception& e) {
-    return fail(IkStatus::no_convergence, "solver '" + std::string(id()) + "' failed: " + e.what());
+    result = fail(IkStatus::no_convergence, "solver '" + std::string(id()) + "' failed: " + e.what());
+    return result;
   } catch (...) {
-    return fail(IkStatus::no_convergence, "solver '" + std::string(id()) + "' failed");
+    result = fail(IkStatus::no_convergence, "solver '" + std::string(id()) + "' failed");
+    return result;
   }
 
   const JointVector* reference = options.seed ? &*options.seed : nullptr;

@@ -134,13 +134,12 @@ class GpfSolver final : public IkSolver {
     for (int i = 0; i < 8; ++i) {
       const GpfSolution& g = raw.solution[i];
       if (!g.valid) continue;
-      IkSolution s;
+      IkSolution& s = result.solutions.emplace_back();  // in place: one solve per path step
       s.joints = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(g.q);
       s.configuration = Configuration::from_thesis_index(i);
       s.flags = g.flags;
-      result.solutions.push_back(std::move(s));
     }
-    result.message = reach_message(raw);
+    if (raw.limit[0] != ReachLimit::none || raw.limit[1] != ReachLimit::none) result.message = reach_message(raw);
     if (raw.count == 0) result.status = IkStatus::unreachable;
     return result;
   }
