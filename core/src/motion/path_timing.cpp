@@ -69,20 +69,29 @@ CartesianTiming time_cartesian(const std::vector<TrackedSample>& samples, double
   }
   // Node speeds: rest at both ends, never above the caps of the adjacent steps, then
   // forward (acceleration) and backward (deceleration) passes.
+  // v_next = min(v_next, sqrt(v^2 + 2 a ds)); the square root only where acceleration
+  // limits (the ramps): cruising, the comparison of squares decides, and the passes are
+  // not one long chain of square roots (10,000s of steps per move).
+  auto reachable = [&](double v_next, double v, double ds) {
+    const double v2 = v * v + 2.0 * accel * ds;
+    return v_next * v_next <= v2 ? v_next : std::sqrt(v2);
+  };
   auto profile = [&](auto step_cap) {
     std::vector<double> v(n, 0.0);
     for (std::size_t k = 1; k + 1 < n; ++k) v[k] = std::min(step_cap(k - 1), step_cap(k));
-    for (std::size_t k = 1; k < n; ++k)
-      v[k] = std::min(v[k], std::sqrt(v[k - 1] * v[k - 1] + 2.0 * accel * (samples[k].s - samples[k - 1].s)));
-    for (std::size_t k = n - 1; k-- > 0;)
-      v[k] = std::min(v[k], std::sqrt(v[k + 1] * v[k + 1] + 2.0 * accel * (samples[k + 1].s - samples[k].s)));
+    for (std::size_t k = 1; k < n; ++k) v[k] = reachable(v[k], v[k - 1], samples[k].s - samples[k - 1].s);
+    for (std::size_t k = n - 1; k-- > 0;) v[k] = reachable(v[k], v[k + 1], samples[k + 1].s - samples[k].s);
     return v;
   };
   const std::vector<double> v = profile([&](std::size_t k) { return cap[k]; });
-  // A joint slows a step only where the profile without joint limits would be faster.
-  const std::vector<double> unlimited = profile([&](std::size_t) { return nominal; });
-  for (std::size_t k = 0; k + 1 < n; ++k)
-    if (limiting[k] >= 0 && std::max(unlimited[k], unlimited[k + 1]) <= cap[k]) limiting[k] = -1;
+  // A joint slows a step only where the profile without joint limits would be faster
+  // (computed only when some joint limits a step).
+  std::vector<double> unlimited;
+  if (std::any_of(limiting.begin(), limiting.end(), [](int joint) { return joint >= 0; })) {
+    unlimited = profile([&](std::size_t) { return nominal; });
+    for (std::size_t k = 0; k + 1 < n; ++k)
+      if (limiting[k] >= 0 && std::max(unlimited[k], unlimited[k + 1]) <= cap[k]) limiting[k] = -1;
+  }
 
   double t = 0.0;
   out.samples[0].t = 0.0;
