@@ -26,13 +26,51 @@ void append(std::vector<std::uint32_t>& out, const std::vector<std::uint32_t>& b
   out.insert(out.end(), batch.begin() + level.first_index, batch.begin() + level.first_index + level.index_count);
 }
 
+/// Where the eye sees from, for telling the faces turned away.
+struct Viewpoint {
+  bool perspective;
+  float eye[3];      ///< world mm (perspective)
+  float forward[3];  ///< unit, world (orthographic)
+};
+
+/// Appends the level's triangles except those clearly turned away from the eye
+/// (counter-clockwise is the front). "Clearly": the angle between the face and the
+/// line of sight exceeds ~1e-3 rad, far beyond the rounding of GL's own test, so
+/// whatever is left out GL would have culled, and GL still culls the rest.
+/// Returns how many triangles were left out.
+std::size_t append_facing(std::vector<std::uint32_t>& out, const std::vector<std::uint32_t>& batch,
+                          const std::vector<MeshVertex>& vertices, const DetailLevel& level, const Viewpoint& view) {
+  constexpr float kSlack2 = 1e-6f;  // (1e-3)^2
+  std::size_t left_out = 0;
+  const std::uint32_t* tri = batch.data() + level.first_index;
+  const std::uint32_t* end = tri + level.index_count;
+  for (; tri + 2 < end; tri += 3) {
+    const float* a = vertices[tri[0]].position;
+    const float* b = vertices[tri[1]].position;
+    const float* c = vertices[tri[2]].position;
+    const float u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const float v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const float n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    float d[3];
+    for (int k = 0; k < 3; ++k) d[k] = view.perspective ? a[k] - view.eye[k] : view.forward[k];
+    const float along = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+    const float nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2], dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    if (along > 0 && along * along > kSlack2 * nn * dd) {
+      ++left_out;
+      continue;
+    }
+    out.insert(out.end(), tri, tri + 3);
+  }
+  return left_out;
+}
+
 }  // namespace
 
 void build_draw_list(const GeometryCache& cache, const Camera& camera, double aspect, int height,
                      const DrawOptions& options, std::optional<NodeId> skip, DrawList& out) {
   out.indices.clear();
   out.closed = out.open = out.small_closed = out.small_open = out.transparent = DrawRange{};
-  out.objects_drawn = out.objects_culled = 0;
+  out.objects_drawn = out.objects_culled = out.back_faces_left_out = 0;
   const Eigen::Matrix4d projection = camera.projection_matrix(aspect);
   const auto planes = frustum_planes(projection * camera.view_matrix());
   const Vector3 eye = camera.eye(), forward = camera.forward();
@@ -78,11 +116,21 @@ void build_draw_list(const GeometryCache& cache, const Camera& camera, double as
 
   // Opaque per pixel (closed, open), opaque per vertex (closed, open), transparent.
   auto closed = [&](const Chosen& c) { return options.back_face_culling && c.slot->levels[c.level].closed; };
+  Viewpoint viewpoint{camera.perspective(), {}, {}};
+  for (int k = 0; k < 3; ++k) {
+    viewpoint.eye[k] = float(eye[k]);
+    viewpoint.forward[k] = float(forward[k]);
+  }
   auto gather = [&](DrawRange& range, bool small, bool want_closed) {
     range.first = std::uint32_t(out.indices.size());
-    for (const Chosen& c : chosen)
-      if (!c.slot->transparent && c.small == small && closed(c) == want_closed)
+    const bool leave_out = want_closed && options.back_faces_left_out;
+    for (const Chosen& c : chosen) {
+      if (c.slot->transparent || c.small != small || closed(c) != want_closed) continue;
+      if (leave_out)
+        out.back_faces_left_out += append_facing(out.indices, batch, cache.vertices(), c.slot->levels[c.level], viewpoint);
+      else
         append(out.indices, batch, c.slot->levels[c.level]);
+    }
     range.count = std::uint32_t(out.indices.size()) - range.first;
   };
   gather(out.closed, false, true);

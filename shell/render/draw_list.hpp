@@ -18,6 +18,11 @@ struct DrawOptions {
   bool frustum_culling = true;
   bool levels_of_detail = true;
   bool back_face_culling = true;  ///< for closed, outward-wound meshes only
+  /// With back_face_culling: the triangles of closed objects that clearly face away
+  /// (more than about 0.06 degrees past edge-on) are left out of the list. GL would
+  /// cull them anyway, after llvmpipe had shaded their corners and set them up:
+  /// about half of every closed object's triangles. The pixels are the same.
+  bool back_faces_left_out = true;
   /// Largest surface error a coarser level may show, in pixels of the viewport.
   float max_error_px = 1.0f;
   /// Opaque objects smaller than this on screen (bounding sphere diameter, pixels)
@@ -38,6 +43,7 @@ struct DrawList {
   std::vector<std::uint32_t> indices;
   DrawRange closed, open, small_closed, small_open, transparent;
   std::size_t objects_drawn = 0, objects_culled = 0;
+  std::size_t back_faces_left_out = 0;  ///< triangles (see DrawOptions)
   std::size_t triangles() const { return indices.size() / 3; }
 };
 

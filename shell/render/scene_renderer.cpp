@@ -3,6 +3,10 @@
 #include <cstring>
 #include <string>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "render/gl_api.hpp"
 
 namespace ukms::render {
@@ -45,7 +49,9 @@ void main() {
   vec3 l = normalize(u_key_light);
   float key = max(dot(n, l), 0.0);
   float head = max(dot(n, v), 0.0);
-  float spec = pow(max(dot(n, normalize(l + v)), 0.0), 48.0) * 0.22;
+  float c = max(dot(n, normalize(l + v)), 0.0);
+  float c2 = c * c, c4 = c2 * c2, c8 = c4 * c4, c16 = c8 * c8;
+  float spec = c16 * c16 * c16 * 0.22;  // c^48 by squaring: llvmpipe's pow is log2, exp2 and polynomials
   vec3 base = mix(v_colour.rgb, u_tint.rgb, u_tint.a);
   frag_colour = vec4(base * (0.26 + 0.46 * key + 0.32 * head) + vec3(spec), v_colour.a);
 }
@@ -70,7 +76,9 @@ void main() {
   vec3 l = normalize(u_key_light);
   float key = max(dot(n, l), 0.0);
   float head = max(dot(n, v), 0.0);
-  float spec = pow(max(dot(n, normalize(l + v)), 0.0), 48.0) * 0.22;
+  float c = max(dot(n, normalize(l + v)), 0.0);
+  float c2 = c * c, c4 = c2 * c2, c8 = c4 * c4, c16 = c8 * c8;
+  float spec = c16 * c16 * c16 * 0.22;  // c^48 by squaring: llvmpipe's pow is log2, exp2 and polynomials
   v_colour = vec4(a_colour.rgb * (0.26 + 0.46 * key + 0.32 * head) + vec3(spec), a_colour.a);
   gl_Position = u_view_proj * vec4(a_position, 1.0);
 }
@@ -118,6 +126,22 @@ out vec4 frag_colour;
 void main() { frag_colour = vec4(mix(u_bottom, u_top, clamp(v_height, 0.0, 1.0)), 1.0); }
 )";
 
+/// llvmpipe bins every frame into blocks it frees when the frame is done. glibc
+/// hands the top of the heap back to the kernel then, and the next frame faults it
+/// in again page by page: measured 35-45 ms instead of 7-9 ms of main thread per
+/// frame in the 10,000-object cell, until glibc's own thresholds happen to grow.
+/// Fixed thresholds keep the memory (mmap only above 32 MiB, trim above 256 MiB).
+void keep_freed_heap_memory() {
+#if defined(__GLIBC__)
+  static const bool done = [] {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    return true;
+  }();
+  (void)done;
+#endif
+}
+
 void set_matrix(const ShaderProgram& p, const char* name, const Eigen::Matrix4d& m) {
   const Eigen::Matrix4f f = m.cast<float>();
   glUniformMatrix4fv(p.uniform(name), 1, GL_FALSE, f.data());  // column-major, as GL wants
@@ -157,6 +181,7 @@ Status SceneRenderer::init() {
   if (!version) return Error{"no current OpenGL context (glGetString(GL_VERSION) is null)"};
   if (major * 10 + minor < 33)
     return Error{std::string("OpenGL 3.3 or newer is needed, the context offers ") + version};
+  keep_freed_heap_memory();
 
   auto mesh = ShaderProgram::create(kMeshVertex, kMeshFragment,
                                     {{kPosition, "a_position"}, {kNormal, "a_normal"}, {kColour, "a_colour"}});
@@ -322,6 +347,7 @@ FrameStats SceneRenderer::draw(const Scene& scene, const FrameSettings& s) {
   stats.draw_list_rebuilt = update_draw_list(s, view_proj);
   stats.objects_drawn = list_.objects_drawn;
   stats.objects_culled = list_.objects_culled;
+  stats.back_faces_left_out = list_.back_faces_left_out;
   stats.triangles = list_.triangles();
   const Vector3 forward = s.camera.forward();
   const Vector3 eye = s.camera.perspective() ? s.camera.eye() : Vector3::Zero();

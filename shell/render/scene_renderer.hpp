@@ -42,6 +42,7 @@ struct FrameStats {
   std::size_t objects_tessellated = 0;
   std::size_t objects_drawn = 0;        ///< inside the view (the selection included)
   std::size_t objects_culled = 0;       ///< outside the view frustum
+  std::size_t back_faces_left_out = 0;  ///< triangles of closed objects turned away (not sent)
   bool draw_list_rebuilt = false;       ///< false: the last frame's list was reused
 };
 

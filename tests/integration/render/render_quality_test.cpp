@@ -204,6 +204,49 @@ TEST_CASE("culling and levels of detail leave the picture as it was") {
   }
 }
 
+TEST_CASE("leaving back faces out of the draw list changes no pixel") {
+  // Closed solids of every kind, turned every way (a mirrored one too), seen in
+  // perspective from far and from among them, and orthographically from above.
+  WorkCell cell;
+  const char* types[] = {"cube", "cylinder", "sphere", "cone"};
+  for (int i = 0; i < 64; ++i) {
+    const Vector3 at((i % 8) * 500.0, (i / 8) * 500.0, 100.0 * (i % 3));
+    const Colour c{0.3f + 0.08f * float(i % 8), 0.55f, 0.9f - 0.08f * float(i / 8), 1};
+    ObjectPtr o;
+    switch (i % 4) {
+      case 0: o = make(types[0], {{"width", 300}, {"depth", 150}, {"height", 220}}); break;
+      case 1: o = make(types[1], {{"radius", 110}, {"height", 280}}); break;
+      case 2: o = make(types[2], {{"radius", 140}}); break;
+      default: o = make(types[3], {{"base_radius", 140}, {"top_radius", 0}, {"height", 260}});
+    }
+    Pose p = make_pose(at, (Eigen::AngleAxisd(0.37 * i, Vector3::UnitZ()) * Eigen::AngleAxisd(0.21 * i, Vector3::UnitX()))
+                               .toRotationMatrix());
+    if (i == 9) p.linear() = p.linear() * Eigen::Vector3d(1, -1, 1).asDiagonal();  // mirrored
+    o->set_origin(p);
+    o->set_colour(c);
+    REQUIRE(cell.scene.add(std::move(o), "o" + std::to_string(i)));
+  }
+  const render::DrawOptions kept{.back_faces_left_out = false};
+  for (int view = 0; view < 3; ++view) {
+    CAPTURE(view);
+    render::Camera camera = fitted(cell, view == 2 ? render::StandardView::top : render::StandardView::iso);
+    if (view == 1) {
+      camera.set_target(Vector3(1700, 1700, 150));
+      camera.set_distance(900);
+    }
+    if (view == 2) camera.set_perspective(false);
+    render::FrameStats left_out_stats, kept_stats;
+    const render::Image left_out = frame(cell, {}, camera, &left_out_stats);
+    const render::Image all = frame(cell, kept, camera, &kept_stats);
+    MESSAGE("triangles sent " << left_out_stats.triangles << " of " << kept_stats.triangles);
+    CHECK(kept_stats.back_faces_left_out == 0);
+    CHECK(left_out_stats.back_faces_left_out > kept_stats.triangles / 4);
+    CHECK(left_out_stats.triangles + left_out_stats.back_faces_left_out == kept_stats.triangles);
+    const render::ImageDifference d = render::compare(left_out, all, 0);
+    CHECK(d.differing_fraction == 0.0);
+  }
+}
+
 TEST_CASE("the draw list is rebuilt only when the view or the cell changed") {
   WorkCell cell;
   add(cell, make("cube", {{"width", 300}, {"depth", 300}, {"height", 300}}), "a", Vector3(0, 0, 0), {0.8f, 0.3f, 0.2f, 1});
