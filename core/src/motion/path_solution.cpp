@@ -6,18 +6,20 @@
 namespace ukms {
 namespace {
 
+// tau: seconds from the segment's start; the samples' times count from the path's start.
 JointVector cartesian_joints_at(const SegmentMotion& m, double tau) {
   const auto& samples = m.samples;
   if (samples.empty()) return m.q0;
-  if (tau <= samples.front().t) return samples.front().q;
-  if (tau >= samples.back().t) return samples.back().q;
-  const auto next = std::upper_bound(samples.begin(), samples.end(), tau,
-                                     [](double t, const SegmentSample& s) { return t < s.t; });
+  const double t = m.start_time_s + tau;
+  if (t <= samples.front().t) return samples.front().q;
+  if (t >= samples.back().t) return samples.back().q;
+  const auto next = std::upper_bound(samples.begin(), samples.end(), t,
+                                     [](double time, const SegmentSample& s) { return time < s.t; });
   const SegmentSample& b = *next;
   const SegmentSample& a = *(next - 1);
   const double ds = b.s - a.s, dt = b.t - a.t;
   if (ds <= 0.0 || dt <= 0.0) return b.q;
-  const double x = tau - a.t;
+  const double x = t - a.t;
   double s;
   if (a.speed + b.speed > 0.0) {
     // Constant acceleration between the samples.
@@ -55,18 +57,36 @@ JointVector joints_at(const PathSolution& solution, double t) {
     latest = &m;
   }
   if (!latest) return solution.start_joints;
-  auto position = [](const SegmentMotion& m, double tau) {
-    if (m.type == MoveType::joint) return JointVector(m.q0 + m.profile.position(tau) * (m.q1 - m.q0));
-    return cartesian_joints_at(m, tau);
-  };
-  JointVector q = position(*latest, t - latest->start_time_s);
+  JointVector q = segment_joints_at(*latest, t - latest->start_time_s);
   for (const SegmentMotion* m = latest; m != solution.segments.data(); --m) {
     const SegmentMotion& before = *(m - 1);
     const double tau = t - before.start_time_s;
     if (before.blend_s <= 0.0 || tau >= before.duration_s) break;
-    q += position(before, tau) - before.q1;
+    q += segment_joints_at(before, tau) - before.q1;
   }
   return q;
+}
+
+JointVector segment_joints_at(const SegmentMotion& m, double tau) {
+  if (m.type == MoveType::joint) return JointVector(m.q0 + m.profile.position(tau) * (m.q1 - m.q0));
+  return cartesian_joints_at(m, tau);
+}
+
+double start_ramp_s(const SegmentMotion& m) {
+  if (m.type == MoveType::joint) return m.profile.ramp_time;
+  const auto& v = m.samples;
+  std::size_t k = 0;
+  while (k + 1 < v.size() && v[k + 1].speed > v[k].speed) ++k;
+  return v.empty() ? 0.0 : v[k].t - v.front().t;
+}
+
+double end_ramp_s(const SegmentMotion& m) {
+  if (m.type == MoveType::joint) return m.profile.ramp_time;
+  const auto& v = m.samples;
+  if (v.empty()) return 0.0;
+  std::size_t k = v.size() - 1;
+  while (k > 0 && v[k - 1].speed > v[k].speed) --k;
+  return v.back().t - v[k].t;
 }
 
 }  // namespace ukms

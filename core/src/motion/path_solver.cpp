@@ -122,7 +122,7 @@ class PathRun {
           solution_.segments.back().blend_s = blend;
           char note[160];
           std::snprintf(note, sizeof note,
-                        "; zone %.3g mm: the next joint move starts %.3f s before the arrival (blended)",
+                        "; zone %.3g mm: the next move starts %.3f s before the arrival (blended)",
                         problem_.moves[i - 1].zone_mm, blend);
           solution_.targets.back().explanation += note;
         }
@@ -148,24 +148,23 @@ class PathRun {
   }
 
  private:
-  // How long the joint move into target `index` may overlap the joint move before it,
-  // whose target has a zone: while the tool is inside the zone on both moves, and at
-  // most the shorter of the two ramps (the braking of one and the start of the other
-  // then add up to no more than either joint speed). 0: no blending, the robot stops.
-  // Zones of Cartesian moves are not blended (the simulation stops there).
+  // How long the move into target `index` may overlap the move before it, whose target
+  // has a zone: while the tool is inside the zone on both moves, and at most the shorter
+  // of the first one's braking and the second one's start (the two motions then add up
+  // to about either one's joint speeds). 0: no blending, the robot stops. Joint, linear
+  // and circular moves alike: the blend is in joint space, so a linear move's straight
+  // line starts and ends inside the zones (as on the controllers).
   double zone_blend(int index, const SegmentMotion& next) const {
     if (index == 0) return 0.0;
     const auto i = static_cast<std::size_t>(index);
     const ResolvedMove& before = problem_.moves[i - 1];
     const SegmentMotion& into = solution_.segments.back();
-    if (!(before.zone_mm > 0.0) || !into.executed || into.type != MoveType::joint ||
-        next.type != MoveType::joint || into.duration_s <= 0.0 || next.duration_s <= 0.0)
-      return 0.0;
-    const double longest = std::min(into.profile.ramp_time, next.profile.ramp_time);
+    if (!(before.zone_mm > 0.0) || !into.executed || into.duration_s <= 0.0 || next.duration_s <= 0.0) return 0.0;
+    const double longest = std::min(end_ramp_s(into), start_ramp_s(next));
     const Vector3 corner = forward_kinematics(problem_.chain, into.q1).translation();
     auto inside = [&](const SegmentMotion& m, double tau) {
-      const JointVector q = m.q0 + m.profile.position(tau) * (m.q1 - m.q0);
-      return (forward_kinematics(problem_.chain, q).translation() - corner).norm() <= before.zone_mm;
+      return (forward_kinematics(problem_.chain, segment_joints_at(m, tau)).translation() - corner).norm() <=
+             before.zone_mm;
     };
     // The longest stretch from the corner on that stays inside, in 1/64 steps.
     constexpr int kSteps = 64;

@@ -44,6 +44,46 @@ TEST_CASE("linear move: every tracked sample and trajectory sample is on the lin
   CHECK(s.cycle_time_s > (b.translation() - a.translation()).norm() / 250.0);
 }
 
+TEST_CASE("linear move after a joint move: the trajectory runs along the line at the programmed speed") {
+  // The linear move starts when the joint move ends, not at 0 s: its joints over time
+  // must follow its own clock (what the shell's simulation and --trajectory show).
+  PlanarCell c;
+  c.set_joints_deg(10, 60, -30);
+  const Pose a = planar_pose(350, 380, deg_to_rad(10)), b = planar_pose(300, 450, deg_to_rad(20));
+  c.target("A", a);
+  c.target("B", b);
+  PathOptions options;
+  options.trajectory_step_s = 0.002;
+  const double speed = 40.0;  // mm/s: the 86 mm line takes ~2 s, mostly at cruise
+  const PathSolution s = c.solve(c.path({{"A", MoveType::joint}, {"B", MoveType::linear}}, speed), options);
+  REQUIRE(s.complete());
+  const SegmentMotion& line = s.segments[1];
+  REQUIRE(line.start_time_s > 0.1);
+  const Vector3 pa = a.translation(), pb = b.translation(), along = (pb - pa).normalized();
+  double previous = -1.0, fastest = 0.0, worst = 0.0;
+  int inside = 0;
+  for (std::size_t k = 0; k < s.trajectory.size(); ++k) {
+    const TrajectorySample& x = s.trajectory[k];
+    if (x.t < line.start_time_s || x.t > line.start_time_s + line.duration_s) continue;
+    const Vector3 p = forward_kinematics(c.arm().chain(), x.q).translation();
+    worst = std::max(worst, distance_from_line(p, pa, pb));
+    const double travelled = (p - pa).dot(along);
+    CHECK(travelled >= previous - 1e-9);  // never backwards
+    if (previous >= 0.0) fastest = std::max(fastest, (travelled - previous) / options.trajectory_step_s);
+    previous = travelled;
+    ++inside;
+  }
+  CHECK(inside > 500);
+  CHECK(worst < 0.01);
+  CHECK(fastest == doctest::Approx(speed).epsilon(0.01));  // cruises at the programmed speed
+  // Half way in time, the tool is well inside the line (not waiting at either end).
+  const Vector3 middle =
+      forward_kinematics(c.arm().chain(), joints_at(s, line.start_time_s + 0.5 * line.duration_s)).translation();
+  const double fraction = (middle - pa).dot(along) / (pb - pa).norm();
+  CHECK(fraction > 0.3);
+  CHECK(fraction < 0.7);
+}
+
 TEST_CASE("linear move: the middle leaves the workspace, both ends are reachable") {
   PlanarCell c;
   // Heading 0: the wrist point is 100 mm behind the tool; the arm cannot bring it

@@ -70,15 +70,58 @@ TEST_CASE("zones: a joint move blends into the next joint move while the tool is
   CHECK(slowest_near_b > 0.05);  // and keeps moving there (rad/s)
 }
 
-TEST_CASE("zones: no blending into or out of a linear move; zone 0 stops") {
+TEST_CASE("zones: joint and linear moves blend into each other; the line stays straight outside the zones") {
   ThreeTargets t;
   Path& path = t.c.path({{"A", MoveType::joint}, {"B", MoveType::linear}, {"C", MoveType::joint}});
-  path.moves[0].zone_mm = 200.0;
-  path.moves[1].zone_mm = 200.0;
-  const PathSolution s = t.c.solve(path);
-  REQUIRE(s.complete());
-  for (const SegmentMotion& m : s.segments) CHECK(m.blend_s == 0.0);
-  double sum = 0.0;
-  for (const SegmentMotion& m : s.segments) sum += m.duration_s;
-  CHECK(s.cycle_time_s == doctest::Approx(sum).epsilon(1e-12));
+  const PathSolution fine = t.c.solve(path);
+  REQUIRE(fine.complete());
+  for (const SegmentMotion& m : fine.segments) CHECK(m.blend_s == 0.0);  // zone 0 stops
+  path.moves[0].zone_mm = 50.0;
+  path.moves[1].zone_mm = 50.0;
+  PathOptions options;
+  options.trajectory_step_s = 5e-4;
+  const PathSolution zoned = t.c.solve(path, options);
+  REQUIRE(zoned.complete());
+
+  const double into_line = zoned.segments[0].blend_s, out_of_line = zoned.segments[1].blend_s;
+  CHECK(into_line > 0.0);
+  CHECK(out_of_line > 0.0);
+  CHECK(into_line <= std::min(end_ramp_s(zoned.segments[0]), start_ramp_s(zoned.segments[1])) + 1e-12);
+  CHECK(out_of_line <= std::min(end_ramp_s(zoned.segments[1]), start_ramp_s(zoned.segments[2])) + 1e-12);
+  CHECK(zoned.cycle_time_s == doctest::Approx(fine.cycle_time_s - into_line - out_of_line).epsilon(1e-9));
+  for (int k = 0; k < 3; ++k) CHECK(zoned.targets[k].joints == fine.targets[k].joints);
+  CHECK(joints_at(zoned, zoned.cycle_time_s).isApprox(fine.targets[2].joints, 1e-12));
+
+  // Outside the two blends the tool is on the line A-B during the linear move; inside
+  // them it stays within the zones of A and B; the joints never jump.
+  const Chain& chain = t.c.arm().chain();
+  const Vector3 a = forward_kinematics(chain, t.qa).translation(), b = forward_kinematics(chain, t.qb).translation();
+  const SegmentMotion& line = zoned.segments[1];
+  const double line_from = line.start_time_s + into_line, line_to = line.start_time_s + line.duration_s - out_of_line;
+  double off_line = 0.0, nearest_a = 1e9, nearest_b = 1e9, fastest_ratio = 0.0;
+  const JointVector limit = t.c.arm().max_speed();
+  for (std::size_t k = 0; k < zoned.trajectory.size(); ++k) {
+    const TrajectorySample& x = zoned.trajectory[k];
+    const Vector3 p = forward_kinematics(chain, x.q).translation();
+    if (x.t > line_from && x.t < line_to) {
+      const Vector3 d = (b - a).normalized();
+      off_line = std::max(off_line, ((p - a) - (p - a).dot(d) * d).norm());
+    }
+    nearest_a = std::min(nearest_a, (p - a).norm());
+    nearest_b = std::min(nearest_b, (p - b).norm());
+    if (k > 0) {
+      const double dt = x.t - zoned.trajectory[k - 1].t;
+      for (int j = 0; j < 3; ++j)
+        fastest_ratio = std::max(fastest_ratio, std::abs(x.q[j] - zoned.trajectory[k - 1].q[j]) / dt / limit[j]);
+    }
+  }
+  MESSAGE("blends " << into_line << " s and " << out_of_line << " s; off the line " << off_line
+                    << " mm; nearest A " << nearest_a << " mm, B " << nearest_b
+                    << " mm; fastest joint at " << fastest_ratio << " of its limit");
+  CHECK(off_line < 0.01);
+  CHECK(nearest_a > 0.1);  // both corners are cut...
+  CHECK(nearest_b > 0.1);
+  CHECK(nearest_a < 50.0);  // ...inside their zones
+  CHECK(nearest_b < 50.0);
+  CHECK(fastest_ratio <= 1.0 + 1e-6);
 }

@@ -29,7 +29,7 @@ struct ResolvedMove {
   std::string via_name;
   std::optional<Pose> base_T_via;
   double speed = 100.0;  ///< joint: percent of max joint speed; linear/circular: mm/s
-  double zone_mm = 0.0;  ///< blend radius (mm); the simulation blends joint moves (path_solver.hpp)
+  double zone_mm = 0.0;  ///< blend radius (mm); the simulation blends into the next move (path_solver.hpp)
   int tool = 1;
   int user_frame = 1;
   std::string comment;

@@ -97,4 +97,14 @@ struct PathSolution {
 /// Joint values at time t (s from the path start), clamped to [0, cycle_time_s].
 JointVector joints_at(const PathSolution& solution, double t);
 
+/// Joint values of one segment alone, tau seconds after its start (clamped to its ends):
+/// no blending with its neighbours.
+JointVector segment_joints_at(const SegmentMotion& segment, double tau);
+
+/// How long a segment ramps up from rest at its start and down to rest at its end (s):
+/// the trapezoid's ramp of a joint move; for a Cartesian move, the time until its speed
+/// first stops rising and the time since it last started falling.
+double start_ramp_s(const SegmentMotion& segment);
+double end_ramp_s(const SegmentMotion& segment);
+
 }  // namespace ukms

@@ -25,12 +25,13 @@
 // the programmed TCP speed and the Cartesian acceleration, slowed wherever a joint
 // would exceed its maximum speed.
 //
-// Zones: between two joint moves, a zone on the first one's target lets the second
-// start before the first ends, while the tool is inside the zone on both and for at
-// most the shorter of their ramps; the two motions add up meanwhile, so the robot
-// rounds the corner without stopping and every joint stays within its speed limit.
-// Zones of linear and circular moves are written by the exporters but not blended
-// here: the simulation stops at those targets (its cycle time is an upper bound).
+// Zones: a zone on a move's target lets the next move start before this one ends,
+// while the tool is inside the zone on both and for at most the shorter of this one's
+// braking and the next one's start; the two motions add up in joint space meanwhile, so
+// the robot rounds the corner without stopping and the joints keep about their speeds.
+// Any pair of joint, linear and circular moves blends: a linear move is straight
+// outside the zones at its ends. The findings of the tracked moves (singularities,
+// limits) are those of the programmed paths; the blended corner itself is not tracked.
 
 #include <vector>
 
