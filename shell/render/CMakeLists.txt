@@ -14,6 +14,7 @@ add_library(ukms-render STATIC
   mesh_lod.cpp
   silhouette.cpp
   overlay.cpp
+  pixel_coverage.cpp
   scene_renderer.cpp
   shader_program.cpp)
 target_include_directories(ukms-render PUBLIC ${PROJECT_SOURCE_DIR}/shell)

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "render/pixel_coverage.hpp"
+
 namespace ukms::render {
 namespace {
 
@@ -26,53 +28,84 @@ void append(std::vector<std::uint32_t>& out, const std::vector<std::uint32_t>& b
   out.insert(out.end(), batch.begin() + level.first_index, batch.begin() + level.first_index + level.index_count);
 }
 
-/// Where the eye sees from, for telling the faces turned away.
-struct Viewpoint {
-  bool perspective;
-  float eye[3];      ///< world mm (perspective)
-  float forward[3];  ///< unit, world (orthographic)
+/// Which triangles of a level are left out, and why (see DrawOptions).
+struct TriangleFilter {
+  bool back_faces = false;  ///< leave out those clearly turned away
+  bool perspective = true;
+  float eye[3] = {0, 0, 0};      ///< world mm (perspective)
+  float forward[3] = {0, 0, 0};  ///< unit, world (orthographic)
+  bool pixel_centres = false;    ///< leave out those covering no pixel centre
+  const Eigen::Matrix4d* view_proj = nullptr;
+  double width = 0, height = 0;  ///< viewport, pixels
+  double margin_px = 0;
 };
 
-/// Appends the level's triangles except those clearly turned away from the eye
-/// (counter-clockwise is the front). "Clearly": the angle between the face and the
-/// line of sight exceeds ~1e-3 rad, far beyond the rounding of GL's own test, so
-/// whatever is left out GL would have culled, and GL still culls the rest.
-/// Returns how many triangles were left out.
-std::size_t append_facing(std::vector<std::uint32_t>& out, const std::vector<std::uint32_t>& batch,
-                          const std::vector<MeshVertex>& vertices, const DetailLevel& level, const Viewpoint& view) {
+struct Counts {
+  std::size_t back_faces = 0, without_pixels = 0;
+};
+
+/// Counter-clockwise is the front. "Clearly turned away": the angle between the face
+/// and the line of sight exceeds ~1e-3 rad, far beyond the rounding of GL's own test,
+/// so whatever is left out GL would have culled, and GL still culls the rest.
+bool clearly_back_facing(const float* a, const float* b, const float* c, const TriangleFilter& f) {
   constexpr float kSlack2 = 1e-6f;  // (1e-3)^2
-  std::size_t left_out = 0;
+  const float u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const float v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const float n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  float d[3];
+  for (int k = 0; k < 3; ++k) d[k] = f.perspective ? a[k] - f.eye[k] : f.forward[k];
+  const float along = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+  const float nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2], dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  return along > 0 && along * along > kSlack2 * nn * dd;
+}
+
+/// Window coordinates of a world point; false when it is not strictly between the
+/// near and far planes (then GL clips the triangle: it is kept as it is).
+bool to_window(const float* p, const TriangleFilter& f, WindowPoint& out) {
+  const Eigen::Vector4d clip = *f.view_proj * Eigen::Vector4d(p[0], p[1], p[2], 1.0);
+  if (!(clip.w() > 1e-9) || clip.z() <= -clip.w() || clip.z() >= clip.w()) return false;
+  out.x = (clip.x() / clip.w() * 0.5 + 0.5) * f.width;
+  out.y = (clip.y() / clip.w() * 0.5 + 0.5) * f.height;
+  return true;
+}
+
+/// Appends the level's triangles that the filter keeps.
+void append_filtered(std::vector<std::uint32_t>& out, const std::vector<std::uint32_t>& batch,
+                     const std::vector<MeshVertex>& vertices, const DetailLevel& level, const TriangleFilter& f,
+                     Counts& counts) {
   const std::uint32_t* tri = batch.data() + level.first_index;
   const std::uint32_t* end = tri + level.index_count;
   for (; tri + 2 < end; tri += 3) {
     const float* a = vertices[tri[0]].position;
     const float* b = vertices[tri[1]].position;
     const float* c = vertices[tri[2]].position;
-    const float u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    const float v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    const float n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    float d[3];
-    for (int k = 0; k < 3; ++k) d[k] = view.perspective ? a[k] - view.eye[k] : view.forward[k];
-    const float along = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
-    const float nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2], dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    if (along > 0 && along * along > kSlack2 * nn * dd) {
-      ++left_out;
+    if (f.back_faces && clearly_back_facing(a, b, c, f)) {
+      ++counts.back_faces;
       continue;
+    }
+    if (f.pixel_centres) {
+      WindowPoint wa, wb, wc;
+      if (to_window(a, f, wa) && to_window(b, f, wb) && to_window(c, f, wc) &&
+          !may_cover_pixel_centre(wa, wb, wc, f.margin_px)) {
+        ++counts.without_pixels;
+        continue;
+      }
     }
     out.insert(out.end(), tri, tri + 3);
   }
-  return left_out;
 }
 
 }  // namespace
 
-void build_draw_list(const GeometryCache& cache, const Camera& camera, double aspect, int height,
+void build_draw_list(const GeometryCache& cache, const Camera& camera, int width, int height,
                      const DrawOptions& options, std::optional<NodeId> skip, DrawList& out) {
   out.indices.clear();
   out.closed = out.open = out.small_closed = out.small_open = out.transparent = DrawRange{};
-  out.objects_drawn = out.objects_culled = out.back_faces_left_out = 0;
+  out.objects_drawn = out.objects_culled = out.back_faces_left_out = out.triangles_without_pixels = 0;
+  const double aspect = double(width) / std::max(height, 1);
   const Eigen::Matrix4d projection = camera.projection_matrix(aspect);
-  const auto planes = frustum_planes(projection * camera.view_matrix());
+  const Eigen::Matrix4d view_proj = projection * camera.view_matrix();
+  const auto planes = frustum_planes(view_proj);
   const Vector3 eye = camera.eye(), forward = camera.forward();
   // Pixels per mm at depth 1 (perspective) or anywhere (orthographic).
   const double pixel_scale = projection(1, 1) * height / 2.0;
@@ -83,6 +116,8 @@ void build_draw_list(const GeometryCache& cache, const Camera& camera, double as
     int level;
     double depth;
     bool small;
+    double size_px;     ///< bounding sphere diameter on screen (0: unknown, the eye is inside)
+    double margin_px;   ///< for the pixel centre test
   };
   std::vector<Chosen> chosen;
   chosen.reserve(cache.slots().size());
@@ -109,28 +144,40 @@ void build_draw_list(const GeometryCache& cache, const Camera& camera, double as
     int level = 0;
     if (options.levels_of_detail && px_per_mm > 0)
       while (level + 1 < s.level_count && s.levels[level + 1].error_mm * px_per_mm <= options.max_error_px) ++level;
-    const bool small = px_per_mm > 0 && 2 * radius * px_per_mm < options.per_vertex_lighting_below_px;
-    chosen.push_back({&s, level, depth, small});
+    const double size_px = 2 * radius * px_per_mm;
+    const bool small = px_per_mm > 0 && size_px < options.per_vertex_lighting_below_px;
+    // GL transforms in float: its window positions may be off by ~1e-7 of the
+    // coordinates' size (world mm) times the pixels per mm, besides its 1/256 px snapping.
+    const double margin_px = 1.0 / 16 + 1e-6 * (centre.norm() + radius + eye.norm()) * px_per_mm;
+    chosen.push_back({&s, level, depth, small, size_px, margin_px});
     ++out.objects_drawn;
   }
 
   // Opaque per pixel (closed, open), opaque per vertex (closed, open), transparent.
   auto closed = [&](const Chosen& c) { return options.back_face_culling && c.slot->levels[c.level].closed; };
-  Viewpoint viewpoint{camera.perspective(), {}, {}};
+  TriangleFilter filter;
+  filter.perspective = camera.perspective();
   for (int k = 0; k < 3; ++k) {
-    viewpoint.eye[k] = float(eye[k]);
-    viewpoint.forward[k] = float(forward[k]);
+    filter.eye[k] = float(eye[k]);
+    filter.forward[k] = float(forward[k]);
   }
+  filter.view_proj = &view_proj;
+  filter.width = width;
+  filter.height = height;
+  Counts counts;
+  const auto append_chosen = [&](const Chosen& c, bool closed_level) {
+    filter.back_faces = closed_level && options.back_faces_left_out;
+    filter.pixel_centres = c.size_px > 0 && c.size_px < options.pixel_centre_test_below_px;
+    filter.margin_px = c.margin_px;
+    if (filter.back_faces || filter.pixel_centres)
+      append_filtered(out.indices, batch, cache.vertices(), c.slot->levels[c.level], filter, counts);
+    else
+      append(out.indices, batch, c.slot->levels[c.level]);
+  };
   auto gather = [&](DrawRange& range, bool small, bool want_closed) {
     range.first = std::uint32_t(out.indices.size());
-    const bool leave_out = want_closed && options.back_faces_left_out;
-    for (const Chosen& c : chosen) {
-      if (c.slot->transparent || c.small != small || closed(c) != want_closed) continue;
-      if (leave_out)
-        out.back_faces_left_out += append_facing(out.indices, batch, cache.vertices(), c.slot->levels[c.level], viewpoint);
-      else
-        append(out.indices, batch, c.slot->levels[c.level]);
-    }
+    for (const Chosen& c : chosen)
+      if (!c.slot->transparent && c.small == small && closed(c) == want_closed) append_chosen(c, want_closed);
     range.count = std::uint32_t(out.indices.size()) - range.first;
   };
   gather(out.closed, false, true);
@@ -143,8 +190,10 @@ void build_draw_list(const GeometryCache& cache, const Camera& camera, double as
   std::stable_sort(transparent.begin(), transparent.end(),
                    [](const Chosen& a, const Chosen& b) { return a.depth > b.depth; });
   out.transparent.first = std::uint32_t(out.indices.size());
-  for (const Chosen& c : transparent) append(out.indices, batch, c.slot->levels[c.level]);
+  for (const Chosen& c : transparent) append_chosen(c, false);
   out.transparent.count = std::uint32_t(out.indices.size()) - out.transparent.first;
+  out.back_faces_left_out = counts.back_faces;
+  out.triangles_without_pixels = counts.without_pixels;
 }
 
 }  // namespace ukms::render

@@ -4,6 +4,8 @@
 // grouped so the renderer needs three draw calls: closed opaque objects (back faces
 // culled), open opaque ones (both faces) and transparent ones, sorted back to front;
 // small opaque objects get two more calls with a cheaper, per-vertex lighting.
+// Triangles that cannot change a pixel (closed objects' back faces, small objects'
+// triangles between pixel centres) are left out: llvmpipe's cost is per triangle.
 
 #include <cstdint>
 #include <optional>
@@ -23,6 +25,11 @@ struct DrawOptions {
   /// cull them anyway, after llvmpipe had shaded their corners and set them up:
   /// about half of every closed object's triangles. The pixels are the same.
   bool back_faces_left_out = true;
+  /// Objects smaller than this on screen (bounding sphere diameter, pixels): their
+  /// triangles that cover no pixel centre are left out. They draw nothing (single-
+  /// sampled framebuffers only), yet llvmpipe shades their corners and sets them up;
+  /// at the overview of a 10,000-object cell they are most triangles. 0: none.
+  float pixel_centre_test_below_px = 32.0f;
   /// Largest surface error a coarser level may show, in pixels of the viewport.
   float max_error_px = 1.0f;
   /// Opaque objects smaller than this on screen (bounding sphere diameter, pixels)
@@ -43,13 +50,14 @@ struct DrawList {
   std::vector<std::uint32_t> indices;
   DrawRange closed, open, small_closed, small_open, transparent;
   std::size_t objects_drawn = 0, objects_culled = 0;
-  std::size_t back_faces_left_out = 0;  ///< triangles (see DrawOptions)
+  std::size_t back_faces_left_out = 0;       ///< triangles (see DrawOptions)
+  std::size_t triangles_without_pixels = 0;  ///< left out: they cover no pixel centre
   std::size_t triangles() const { return indices.size() / 3; }
 };
 
-/// Fills `out` for a viewport of `height` pixels and aspect w / h. `skip` (the
-/// selection, drawn on its own) is left out.
-void build_draw_list(const GeometryCache& cache, const Camera& camera, double aspect, int height,
+/// Fills `out` for a viewport of `width` x `height` pixels. `skip` (the selection,
+/// drawn on its own) is left out.
+void build_draw_list(const GeometryCache& cache, const Camera& camera, int width, int height,
                      const DrawOptions& options, std::optional<NodeId> skip, DrawList& out);
 
 }  // namespace ukms::render

@@ -282,12 +282,17 @@ void SceneRenderer::draw_lines(unsigned vao, unsigned vbo, std::size_t& capacity
 }
 
 bool SceneRenderer::update_draw_list(const FrameSettings& s, const Eigen::Matrix4d& view_proj) {
-  const ListKey key{view_proj, s.height, cache_.change_count(), s.draw, s.selected};
-  if (key.view_proj == list_key_.view_proj && key.height == list_key_.height &&
+  const ListKey key{view_proj, s.width, s.height, cache_.change_count(), s.draw, s.selected};
+  if (key.view_proj == list_key_.view_proj && key.width == list_key_.width && key.height == list_key_.height &&
       key.cache_changes == list_key_.cache_changes && key.options == list_key_.options && key.skip == list_key_.skip)
     return false;
   list_key_ = key;
-  build_draw_list(cache_, s.camera, double(s.width) / s.height, s.height, s.draw, s.selected, list_);
+  DrawOptions options = s.draw;
+  // With multisampling a triangle may cover a sample without covering the centre.
+  GLint samples = 0;
+  glGetIntegerv(GL_SAMPLES, &samples);
+  if (samples > 1) options.pixel_centre_test_below_px = 0;
+  build_draw_list(cache_, s.camera, s.width, s.height, options, s.selected, list_);
   glBindVertexArray(list_vao_);
   // A fresh store each time (orphaning): the last frame may still read the old one.
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(list_.indices.size() * sizeof(std::uint32_t)),
@@ -348,6 +353,7 @@ FrameStats SceneRenderer::draw(const Scene& scene, const FrameSettings& s) {
   stats.objects_drawn = list_.objects_drawn;
   stats.objects_culled = list_.objects_culled;
   stats.back_faces_left_out = list_.back_faces_left_out;
+  stats.triangles_without_pixels = list_.triangles_without_pixels;
   stats.triangles = list_.triangles();
   const Vector3 forward = s.camera.forward();
   const Vector3 eye = s.camera.perspective() ? s.camera.eye() : Vector3::Zero();

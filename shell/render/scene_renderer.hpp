@@ -43,6 +43,7 @@ struct FrameStats {
   std::size_t objects_drawn = 0;        ///< inside the view (the selection included)
   std::size_t objects_culled = 0;       ///< outside the view frustum
   std::size_t back_faces_left_out = 0;  ///< triangles of closed objects turned away (not sent)
+  std::size_t triangles_without_pixels = 0;  ///< small objects' triangles covering no pixel centre (not sent)
   bool draw_list_rebuilt = false;       ///< false: the last frame's list was reused
 };
 
@@ -94,7 +95,7 @@ class SceneRenderer {
   DrawList list_;
   struct ListKey {
     Eigen::Matrix4d view_proj = Eigen::Matrix4d::Zero();
-    int height = 0;
+    int width = 0, height = 0;
     std::uint64_t cache_changes = ~std::uint64_t(0);
     DrawOptions options;
     std::optional<NodeId> skip;

@@ -34,22 +34,22 @@ void add(WorkCell& cell, ObjectPtr o, const std::string& name, const Vector3& at
   REQUIRE(cell.scene.add(std::move(o), name));
 }
 
-/// Renders one frame of `cell` at 320 x 240 with the given options and camera.
+/// Renders one frame of `cell` (320 x 240 unless told) with the given options and camera.
 render::Image frame(const WorkCell& cell, const render::DrawOptions& options, const render::Camera& camera,
-                    render::FrameStats* stats = nullptr) {
-  auto gl = render::OsmesaContext::create(320, 240);
+                    render::FrameStats* stats = nullptr, int width = 320, int height = 240) {
+  auto gl = render::OsmesaContext::create(width, height);
   REQUIRE_MESSAGE(gl, (gl ? "" : gl.error().message));
   render::SceneRenderer renderer;
   REQUIRE(renderer.init());
   render::FrameSettings s;
-  s.width = 320;
-  s.height = 240;
+  s.width = width;
+  s.height = height;
   s.camera = camera;
   s.draw = options;
   const render::FrameStats st = renderer.draw(cell.scene, s);
   if (stats) *stats = st;
   glFinish();
-  return render::read_framebuffer(320, 240);
+  return render::read_framebuffer(width, height);
 }
 
 render::Camera fitted(const WorkCell& cell, render::StandardView view) {
@@ -226,7 +226,9 @@ TEST_CASE("leaving back faces out of the draw list changes no pixel") {
     o->set_colour(c);
     REQUIRE(cell.scene.add(std::move(o), "o" + std::to_string(i)));
   }
-  const render::DrawOptions kept{.back_faces_left_out = false};
+  // (Without the pixel centre test, which leaves out triangles of its own.)
+  const render::DrawOptions left_out_options{.pixel_centre_test_below_px = 0};
+  const render::DrawOptions kept{.back_faces_left_out = false, .pixel_centre_test_below_px = 0};
   for (int view = 0; view < 3; ++view) {
     CAPTURE(view);
     render::Camera camera = fitted(cell, view == 2 ? render::StandardView::top : render::StandardView::iso);
@@ -236,14 +238,62 @@ TEST_CASE("leaving back faces out of the draw list changes no pixel") {
     }
     if (view == 2) camera.set_perspective(false);
     render::FrameStats left_out_stats, kept_stats;
-    const render::Image left_out = frame(cell, {}, camera, &left_out_stats);
+    const render::Image left_out = frame(cell, left_out_options, camera, &left_out_stats);
     const render::Image all = frame(cell, kept, camera, &kept_stats);
     MESSAGE("triangles sent " << left_out_stats.triangles << " of " << kept_stats.triangles);
     CHECK(kept_stats.back_faces_left_out == 0);
     CHECK(left_out_stats.back_faces_left_out > kept_stats.triangles / 4);
     CHECK(left_out_stats.triangles + left_out_stats.back_faces_left_out == kept_stats.triangles);
     const render::ImageDifference d = render::compare(left_out, all, 0);
-    CHECK(d.differing_fraction == 0.0);
+    CHECK(d.max_abs == 0);
+  }
+}
+
+TEST_CASE("leaving out small objects' triangles that cover no pixel centre changes no pixel") {
+  // 1,600 solids of the sizes a user places, some transparent, some mirrored, seen
+  // from far (most a few pixels: the overview of a big cell), in perspective and
+  // orthographically, at an odd viewport size.
+  WorkCell cell;
+  const char* types[] = {"cube", "cylinder", "sphere", "cone"};
+  std::uint32_t seed = 20261213;  // a fixed linear congruential sequence
+  MESSAGE("seed " << seed);
+  const auto next = [&seed] {
+    seed = seed * 1664525u + 1013904223u;
+    return double(seed >> 8) / double(1u << 24);
+  };
+  for (int i = 0; i < 1600; ++i) {
+    const Vector3 at((i % 40) * 700.0 + 300 * next(), (i / 40) * 700.0 + 300 * next(), 400 * next());
+    const float alpha = i % 17 == 0 ? 0.4f : 1.0f;
+    const Colour c{float(0.2 + 0.7 * next()), float(0.2 + 0.7 * next()), float(0.2 + 0.7 * next()), alpha};
+    const double size = 40 + 360 * next();
+    ObjectPtr o;
+    switch (i % 4) {
+      case 0: o = make(types[0], {{"width", size}, {"depth", size * 0.6}, {"height", size * 0.8}}); break;
+      case 1: o = make(types[1], {{"radius", size / 3}, {"height", size}}); break;
+      case 2: o = make(types[2], {{"radius", size / 2}}); break;
+      default: o = make(types[3], {{"base_radius", size / 2}, {"top_radius", 0}, {"height", size}});
+    }
+    Pose p = make_pose(at, (Eigen::AngleAxisd(6.3 * next(), Vector3::UnitZ()) *
+                            Eigen::AngleAxisd(3.1 * next(), Vector3::UnitX())).toRotationMatrix());
+    if (i % 29 == 0) p.linear() = p.linear() * Eigen::Vector3d(1, 1, -1).asDiagonal();  // mirrored
+    o->set_origin(p);
+    o->set_colour(c);
+    REQUIRE(cell.scene.add(std::move(o), "o" + std::to_string(i)));
+  }
+  const render::DrawOptions every_triangle{.pixel_centre_test_below_px = 0};
+  for (bool perspective : {true, false}) {
+    CAPTURE(perspective);
+    render::Camera camera = fitted(cell, render::StandardView::iso);
+    camera.set_perspective(perspective);
+    render::FrameStats tested_stats, every_stats;
+    const render::Image tested = frame(cell, {}, camera, &tested_stats, 317, 239);
+    const render::Image every = frame(cell, every_triangle, camera, &every_stats, 317, 239);
+    MESSAGE("triangles sent " << tested_stats.triangles << " of " << every_stats.triangles);
+    CHECK(every_stats.triangles_without_pixels == 0);
+    CHECK(tested_stats.triangles_without_pixels > every_stats.triangles / 4);
+    CHECK(tested_stats.triangles + tested_stats.triangles_without_pixels == every_stats.triangles);
+    const render::ImageDifference d = render::compare(tested, every, 0);
+    CHECK(d.max_abs == 0);
   }
 }
 
