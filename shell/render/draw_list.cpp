@@ -35,8 +35,9 @@ struct TriangleFilter {
   float eye[3] = {0, 0, 0};      ///< world mm (perspective)
   float forward[3] = {0, 0, 0};  ///< unit, world (orthographic)
   bool pixel_centres = false;    ///< leave out those covering no pixel centre
-  const Eigen::Matrix4d* view_proj = nullptr;
-  double width = 0, height = 0;  ///< viewport, pixels
+  /// Rows of view_proj giving window x and y times w (the viewport transform folded
+  /// in), clip z and w, in float as GL has them.
+  float window_x[4], window_y[4], clip_z[4], clip_w[4];
   double margin_px = 0;
 };
 
@@ -62,10 +63,12 @@ bool clearly_back_facing(const float* a, const float* b, const float* c, const T
 /// Window coordinates of a world point; false when it is not strictly between the
 /// near and far planes (then GL clips the triangle: it is kept as it is).
 bool to_window(const float* p, const TriangleFilter& f, WindowPoint& out) {
-  const Eigen::Vector4d clip = *f.view_proj * Eigen::Vector4d(p[0], p[1], p[2], 1.0);
-  if (!(clip.w() > 1e-9) || clip.z() <= -clip.w() || clip.z() >= clip.w()) return false;
-  out.x = (clip.x() / clip.w() * 0.5 + 0.5) * f.width;
-  out.y = (clip.y() / clip.w() * 0.5 + 0.5) * f.height;
+  const auto row = [p](const float* r) { return r[0] * p[0] + r[1] * p[1] + r[2] * p[2] + r[3]; };
+  const float w = row(f.clip_w), z = row(f.clip_z);
+  if (!(w > 1e-6f) || z <= -w || z >= w) return false;
+  const float inv = 1.0f / w;
+  out.x = double(row(f.window_x) * inv);
+  out.y = double(row(f.window_y) * inv);
   return true;
 }
 
@@ -146,9 +149,10 @@ void build_draw_list(const GeometryCache& cache, const Camera& camera, int width
       while (level + 1 < s.level_count && s.levels[level + 1].error_mm * px_per_mm <= options.max_error_px) ++level;
     const double size_px = 2 * radius * px_per_mm;
     const bool small = px_per_mm > 0 && size_px < options.per_vertex_lighting_below_px;
-    // GL transforms in float: its window positions may be off by ~1e-7 of the
-    // coordinates' size (world mm) times the pixels per mm, besides its 1/256 px snapping.
-    const double margin_px = 1.0 / 16 + 1e-6 * (centre.norm() + radius + eye.norm()) * px_per_mm;
+    // GL and the pixel centre test transform in float: window positions may be off
+    // by some 1e-7 of the coordinates' size (world mm) times the pixels per mm each,
+    // besides GL's snapping to 1/256 px.
+    const double margin_px = 1.0 / 16 + 2e-6 * (centre.norm() + radius + eye.norm()) * px_per_mm;
     chosen.push_back({&s, level, depth, small, size_px, margin_px});
     ++out.objects_drawn;
   }
@@ -161,9 +165,13 @@ void build_draw_list(const GeometryCache& cache, const Camera& camera, int width
     filter.eye[k] = float(eye[k]);
     filter.forward[k] = float(forward[k]);
   }
-  filter.view_proj = &view_proj;
-  filter.width = width;
-  filter.height = height;
+  for (int k = 0; k < 4; ++k) {
+    // window x = (ndc x / 2 + 1/2) width = (x width / 2 + w width / 2) / w
+    filter.window_x[k] = float((view_proj(0, k) + view_proj(3, k)) * width / 2);
+    filter.window_y[k] = float((view_proj(1, k) + view_proj(3, k)) * height / 2);
+    filter.clip_z[k] = float(view_proj(2, k));
+    filter.clip_w[k] = float(view_proj(3, k));
+  }
   Counts counts;
   const auto append_chosen = [&](const Chosen& c, bool closed_level) {
     filter.back_faces = closed_level && options.back_faces_left_out;

@@ -20,9 +20,11 @@ bool may_cover_pixel_centre(const WindowPoint& a, const WindowPoint& b, const Wi
   struct Edge {
     double ox, oy, dx, dy, length;
   };
-  const Edge edges[3] = {{a.x, a.y, b.x - a.x, b.y - a.y, std::hypot(b.x - a.x, b.y - a.y)},
-                         {b.x, b.y, c.x - b.x, c.y - b.y, std::hypot(c.x - b.x, c.y - b.y)},
-                         {c.x, c.y, a.x - c.x, a.y - c.y, std::hypot(a.x - c.x, a.y - c.y)}};
+  const auto edge = [](const WindowPoint& from, const WindowPoint& to) {
+    const double dx = to.x - from.x, dy = to.y - from.y;
+    return Edge{from.x, from.y, dx, dy, std::sqrt(dx * dx + dy * dy)};
+  };
+  const Edge edges[3] = {edge(a, b), edge(b, c), edge(c, a)};
   for (double y = first_y; y <= last_y; ++y)
     for (double x = first_x; x <= last_x; ++x) {
       const double px = x + 0.5, py = y + 0.5;

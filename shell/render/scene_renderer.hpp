@@ -35,6 +35,7 @@ struct FrameSettings {
 
 // The bench reports the extra counters when they exist.
 #define UKMS_RENDER_HAS_CULL_STATS 1
+#define UKMS_RENDER_HAS_TRIANGLE_FILTER 1
 
 struct FrameStats {
   int draw_calls = 0;
@@ -44,7 +45,9 @@ struct FrameStats {
   std::size_t objects_culled = 0;       ///< outside the view frustum
   std::size_t back_faces_left_out = 0;  ///< triangles of closed objects turned away (not sent)
   std::size_t triangles_without_pixels = 0;  ///< small objects' triangles covering no pixel centre (not sent)
-  bool draw_list_rebuilt = false;       ///< false: the last frame's list was reused
+  /// False: the last frame's list was reused. A list is built twice for a view:
+  /// quickly in its first frame, refined (triangles left out) in its second.
+  bool draw_list_rebuilt = false;
 };
 
 class SceneRenderer {
@@ -73,7 +76,7 @@ class SceneRenderer {
   void draw_lines(unsigned vao, unsigned vbo, std::size_t& capacity, const std::vector<LineVertex>& lines);
 
   /// Rebuilds and uploads the draw list unless the view, the options and the
-  /// cache are those of the last frame.
+  /// cache are those of the last frame and the list is refined already.
   bool update_draw_list(const FrameSettings& settings, const Eigen::Matrix4d& view_proj);
 
   GeometryCache cache_;
@@ -100,6 +103,7 @@ class SceneRenderer {
     DrawOptions options;
     std::optional<NodeId> skip;
   } list_key_;
+  bool list_refined_ = false;  ///< list_ leaves out what DrawOptions allows
   unsigned scene_line_vao_ = 0, scene_line_vbo_ = 0;
   unsigned overlay_vao_ = 0, overlay_vbo_ = 0;
   unsigned background_vao_ = 0;

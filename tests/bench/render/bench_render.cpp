@@ -211,7 +211,13 @@ void run_frames(benchmark::State& state, const std::string& label, WorkCell& cel
     frame.camera.set_distance(6000);
   }
 #ifdef UKMS_RENDER_HAS_CULL_STATS
+#ifdef UKMS_RENDER_HAS_TRIANGLE_FILTER
+  if (!culling_and_detail)
+    frame.draw = {.frustum_culling = false, .levels_of_detail = false, .back_face_culling = false,
+                  .pixel_centre_test_below_px = 0};
+#else
   if (!culling_and_detail) frame.draw = {.frustum_culling = false, .levels_of_detail = false, .back_face_culling = false};
+#endif
 #else
   (void)culling_and_detail;
 #endif
@@ -223,9 +229,11 @@ void run_frames(benchmark::State& state, const std::string& label, WorkCell& cel
   Robot* robot = nullptr;
   for (NodeId n : nodes)
     if ((robot = as_robot(cell.scene.object(n)))) break;
-  // One frame outside the timing: the first uploads the whole batch and lets
-  // llvmpipe compile its shader variants.
+  // Two frames outside the timing: the first uploads the whole batch and lets
+  // llvmpipe compile its shader variants, the second refines the draw list (a view
+  // that holds; the moving variants rebuild it every frame).
   render::FrameStats stats = renderer.draw(cell.scene, frame);
+  stats = renderer.draw(cell.scene, frame);
   glFinish();
   long k = 0;
   const auto thread_cpu_ms = [] {
@@ -266,6 +274,10 @@ void run_frames(benchmark::State& state, const std::string& label, WorkCell& cel
 #ifdef UKMS_RENDER_HAS_CULL_STATS
   state.counters["objects_drawn"] = double(stats.objects_drawn);
   state.counters["list_rebuilt"] = stats.draw_list_rebuilt;
+#endif
+#ifdef UKMS_RENDER_HAS_TRIANGLE_FILTER
+  state.counters["back_faces_left_out"] = double(stats.back_faces_left_out);
+  state.counters["without_pixels"] = double(stats.triangles_without_pixels);
 #endif
 }
 

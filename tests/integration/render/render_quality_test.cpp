@@ -34,7 +34,8 @@ void add(WorkCell& cell, ObjectPtr o, const std::string& name, const Vector3& at
   REQUIRE(cell.scene.add(std::move(o), name));
 }
 
-/// Renders one frame of `cell` (320 x 240 unless told) with the given options and camera.
+/// Renders `cell` (320 x 240 unless told) with the given options and camera, as a
+/// view that holds: its second frame, whose draw list is refined; the stats of that.
 render::Image frame(const WorkCell& cell, const render::DrawOptions& options, const render::Camera& camera,
                     render::FrameStats* stats = nullptr, int width = 320, int height = 240) {
   auto gl = render::OsmesaContext::create(width, height);
@@ -46,6 +47,8 @@ render::Image frame(const WorkCell& cell, const render::DrawOptions& options, co
   s.height = height;
   s.camera = camera;
   s.draw = options;
+  // The second frame of a view draws the refined list (see FrameStats).
+  (void)renderer.draw(cell.scene, s);
   const render::FrameStats st = renderer.draw(cell.scene, s);
   if (stats) *stats = st;
   glFinish();
@@ -183,7 +186,8 @@ TEST_CASE("culling and levels of detail leave the picture as it was") {
       default: add(cell, make(types[3], {{"base_radius", 150}, {"top_radius", 0}, {"height", 300}}), "o" + std::to_string(i), at, c);
     }
   }
-  const render::DrawOptions all_off{.frustum_culling = false, .levels_of_detail = false, .back_face_culling = false};
+  const render::DrawOptions all_off{.frustum_culling = false, .levels_of_detail = false, .back_face_culling = false,
+                                    .pixel_centre_test_below_px = 0};
   for (bool close : {false, true}) {
     CAPTURE(close);
     render::Camera camera = fitted(cell, render::StandardView::iso);
@@ -310,11 +314,24 @@ TEST_CASE("the draw list is rebuilt only when the view or the cell changed") {
   s.height = 120;
   renderer.sync(cell.scene);
   s.camera = render::framing_camera(renderer.cache().bounds(), render::StandardView::iso, true, 160, 120);
-  CHECK(renderer.draw(cell.scene, s).draw_list_rebuilt);
+  // Built quickly in the first frame, refined in the second (back faces left out).
+  const render::FrameStats first = renderer.draw(cell.scene, s);
+  CHECK(first.draw_list_rebuilt);
+  CHECK(first.back_faces_left_out == 0);
+  const render::FrameStats second = renderer.draw(cell.scene, s);
+  CHECK(second.draw_list_rebuilt);
+  CHECK(second.back_faces_left_out > 0);
+  CHECK(second.triangles < first.triangles);
   CHECK_FALSE(renderer.draw(cell.scene, s).draw_list_rebuilt);
-  // Move one object: rebuilt.
+  // Move one object: rebuilt (twice), then kept.
   Object3D& a = cell.scene.object(*cell.scene.find("a"));
   a.set_origin(make_pose(Vector3(0, 0, 100)));
+  CHECK(renderer.draw(cell.scene, s).draw_list_rebuilt);
+  CHECK(renderer.draw(cell.scene, s).draw_list_rebuilt);
+  CHECK_FALSE(renderer.draw(cell.scene, s).draw_list_rebuilt);
+  // Options that leave nothing out: one build is final.
+  s.draw.back_faces_left_out = false;
+  s.draw.pixel_centre_test_below_px = 0;
   CHECK(renderer.draw(cell.scene, s).draw_list_rebuilt);
   CHECK_FALSE(renderer.draw(cell.scene, s).draw_list_rebuilt);
   // Orbit: rebuilt.
