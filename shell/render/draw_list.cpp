@@ -101,13 +101,24 @@ void append_filtered(std::vector<std::uint32_t>& out, const std::vector<std::uin
 }  // namespace
 
 void build_draw_list(const GeometryCache& cache, const Camera& camera, int width, int height,
-                     const DrawOptions& options, std::optional<NodeId> skip, DrawList& out) {
-  out.indices.clear();
-  out.closed = out.open = out.small_closed = out.small_open = out.transparent = DrawRange{};
-  out.objects_drawn = out.objects_culled = out.back_faces_left_out = out.triangles_without_pixels = 0;
+                     const DrawOptions& options, std::optional<NodeId> skip, DrawList& out, bool reuse) {
   const double aspect = double(width) / std::max(height, 1);
   const Eigen::Matrix4d projection = camera.projection_matrix(aspect);
   const Eigen::Matrix4d view_proj = projection * camera.view_matrix();
+  const DrawList::Basis basis{cache.layout_count(), cache.change_count(), view_proj, width, height, options, skip};
+  reuse = reuse && out.basis.cache_layout == basis.cache_layout && out.basis.view_proj == basis.view_proj &&
+          out.basis.width == width && out.basis.height == height && out.basis.options == options &&
+          out.basis.skip == skip && out.runs.size() == cache.slots().size();
+  const std::uint64_t reusable_before = out.basis.cache_changes;
+  if (reuse) {
+    std::swap(out.previous_indices, out.indices);
+    std::swap(out.previous_runs, out.runs);
+  }
+  out.basis = basis;
+  out.runs.assign(cache.slots().size(), DrawList::SlotRun{});
+  out.indices.clear();
+  out.closed = out.open = out.small_closed = out.small_open = out.transparent = DrawRange{};
+  out.objects_drawn = out.objects_culled = out.back_faces_left_out = out.triangles_without_pixels = 0;
   const auto planes = frustum_planes(view_proj);
   const Vector3 eye = camera.eye(), forward = camera.forward();
   // Pixels per mm at depth 1 (perspective) or anywhere (orthographic).
@@ -173,14 +184,35 @@ void build_draw_list(const GeometryCache& cache, const Camera& camera, int width
     filter.clip_w[k] = float(view_proj(3, k));
   }
   Counts counts;
+  const std::vector<DrawList::SlotRun>& previous_runs = out.previous_runs;
+  const ObjectSlot* first_slot = cache.slots().data();
   const auto append_chosen = [&](const Chosen& c, bool closed_level) {
-    filter.back_faces = closed_level && options.back_faces_left_out;
-    filter.pixel_centres = c.size_px > 0 && c.size_px < options.pixel_centre_test_below_px;
-    filter.margin_px = c.margin_px;
-    if (filter.back_faces || filter.pixel_centres)
-      append_filtered(out.indices, batch, cache.vertices(), c.slot->levels[c.level], filter, counts);
-    else
-      append(out.indices, batch, c.slot->levels[c.level]);
+    const std::size_t slot = std::size_t(c.slot - first_slot);
+    DrawList::SlotRun& run = out.runs[slot];
+    run.first = std::uint32_t(out.indices.size());
+    run.listed = true;
+    if (reuse && previous_runs[slot].listed && c.slot->written_at <= reusable_before) {
+      const DrawList::SlotRun& was = previous_runs[slot];
+      out.indices.insert(out.indices.end(), out.previous_indices.begin() + was.first,
+                         out.previous_indices.begin() + was.first + was.count);
+      run.back_faces = was.back_faces;
+      run.without_pixels = was.without_pixels;
+    } else {
+      filter.back_faces = closed_level && options.back_faces_left_out;
+      filter.pixel_centres = c.size_px > 0 && c.size_px < options.pixel_centre_test_below_px;
+      filter.margin_px = c.margin_px;
+      if (filter.back_faces || filter.pixel_centres) {
+        Counts own;
+        append_filtered(out.indices, batch, cache.vertices(), c.slot->levels[c.level], filter, own);
+        run.back_faces = std::uint32_t(own.back_faces);
+        run.without_pixels = std::uint32_t(own.without_pixels);
+      } else {
+        append(out.indices, batch, c.slot->levels[c.level]);
+      }
+    }
+    run.count = std::uint32_t(out.indices.size()) - run.first;
+    counts.back_faces += run.back_faces;
+    counts.without_pixels += run.without_pixels;
   };
   auto gather = [&](DrawRange& range, bool small, bool want_closed) {
     range.first = std::uint32_t(out.indices.size());

@@ -53,11 +53,32 @@ struct DrawList {
   std::size_t back_faces_left_out = 0;       ///< triangles (see DrawOptions)
   std::size_t triangles_without_pixels = 0;  ///< left out: they cover no pixel centre
   std::size_t triangles() const { return indices.size() / 3; }
+
+  /// What the list decided per slot (by slot index), for a rebuild after some objects
+  /// changed and the view did not (see build_draw_list).
+  struct SlotRun {
+    std::uint32_t first = 0, count = 0;  ///< into indices
+    std::uint32_t back_faces = 0, without_pixels = 0;
+    bool listed = false;
+  };
+  std::vector<SlotRun> runs;
+  struct Basis {
+    std::uint64_t cache_layout = ~std::uint64_t(0), cache_changes = 0;
+    Eigen::Matrix4d view_proj = Eigen::Matrix4d::Zero();
+    int width = 0, height = 0;
+    DrawOptions options;
+    std::optional<NodeId> skip;
+  } basis;  ///< what `runs` hold for
+  std::vector<std::uint32_t> previous_indices;  ///< scratch
+  std::vector<SlotRun> previous_runs;           ///< scratch
 };
 
 /// Fills `out` for a viewport of `width` x `height` pixels. `skip` (the selection,
-/// drawn on its own) is left out.
+/// drawn on its own) is left out. `reuse`: when `out` was built for the same view,
+/// options, selection and cache layout, the triangles it kept of slots not written
+/// since are copied instead of decided again (an object moving in a still view costs
+/// its own triangles, not the cell's). Same result either way.
 void build_draw_list(const GeometryCache& cache, const Camera& camera, int width, int height,
-                     const DrawOptions& options, std::optional<NodeId> skip, DrawList& out);
+                     const DrawOptions& options, std::optional<NodeId> skip, DrawList& out, bool reuse = false);
 
 }  // namespace ukms::render

@@ -215,6 +215,7 @@ CacheUpdate GeometryCache::sync(const Scene& scene) {
     s.revision = e.revision;
     s.world_T_object = e.world->matrix();
     write_slot(s, *e.mesh, scene.object(e.node).colour());
+    s.written_at = change_count_ + 1;  // the count this sync ends with
     ++changes;
     s.bounds.setEmpty();
     for (std::uint32_t v = 0; v < s.vertex_count; ++v)

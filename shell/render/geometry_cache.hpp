@@ -59,6 +59,9 @@ struct ObjectSlot {
   /// Indices of every level (the slot's span in the index batch).
   std::uint32_t index_span = 0;
   bool transparent = false;  ///< colour alpha below 1: drawn blended, after the opaque
+  /// change_count() of the sync that last wrote the slot (moved, recoloured, new
+  /// triangles): a draw list built after it may reuse what it decided for the slot.
+  std::uint64_t written_at = 0;
 };
 
 /// A half-open range of elements to upload again.

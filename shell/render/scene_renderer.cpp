@@ -282,19 +282,22 @@ void SceneRenderer::draw_lines(unsigned vao, unsigned vbo, std::size_t& capacity
 }
 
 bool SceneRenderer::update_draw_list(const FrameSettings& s, const Eigen::Matrix4d& view_proj) {
-  const ListKey key{view_proj, s.width, s.height, cache_.change_count(), s.draw, s.selected};
-  const bool same = key.view_proj == list_key_.view_proj && key.width == list_key_.width &&
-                    key.height == list_key_.height && key.cache_changes == list_key_.cache_changes &&
-                    key.options == list_key_.options && key.skip == list_key_.skip;
+  const ListKey key{view_proj, s.width, s.height, cache_.change_count(), cache_.layout_count(), s.draw, s.selected};
+  const bool same_view = key.view_proj == list_key_.view_proj && key.width == list_key_.width &&
+                         key.height == list_key_.height && key.options == list_key_.options &&
+                         key.skip == list_key_.skip;
+  const bool same = same_view && key.cache_changes == list_key_.cache_changes;
   if (same && list_refined_) return false;
   // Leaving triangles out costs ~100 ns each to decide (10 ms in a 10,000-object
   // cell), about what llvmpipe spends on one: worth it only for a view that holds.
-  // While the view or the cell changes, the list holds every triangle of the chosen
-  // levels (GL culls); the first frame that repeats the last one refines it.
+  // While the view changes, the list holds every triangle of the chosen levels (GL
+  // culls); the first frame that repeats the last view refines it. Objects moving
+  // in a refined view (a simulation) are decided again alone.
   DrawOptions options = s.draw;
   const bool refinable = (options.back_face_culling && options.back_faces_left_out) ||
                          options.pixel_centre_test_below_px > 0;
-  list_refined_ = same || !refinable;
+  const bool reuse = same_view && list_refined_ && key.cache_layout == list_key_.cache_layout;
+  list_refined_ = same || reuse || !refinable;
   if (!list_refined_) {
     options.back_faces_left_out = false;
     options.pixel_centre_test_below_px = 0;
@@ -304,7 +307,7 @@ bool SceneRenderer::update_draw_list(const FrameSettings& s, const Eigen::Matrix
   glGetIntegerv(GL_SAMPLES, &samples);
   if (samples > 1) options.pixel_centre_test_below_px = 0;
   list_key_ = key;
-  build_draw_list(cache_, s.camera, s.width, s.height, options, s.selected, list_);
+  build_draw_list(cache_, s.camera, s.width, s.height, options, s.selected, list_, reuse);
   glBindVertexArray(list_vao_);
   // A fresh store each time (orphaning): the last frame may still read the old one.
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(list_.indices.size() * sizeof(std::uint32_t)),

@@ -99,7 +99,7 @@ class SceneRenderer {
   struct ListKey {
     Eigen::Matrix4d view_proj = Eigen::Matrix4d::Zero();
     int width = 0, height = 0;
-    std::uint64_t cache_changes = ~std::uint64_t(0);
+    std::uint64_t cache_changes = ~std::uint64_t(0), cache_layout = ~std::uint64_t(0);
     DrawOptions options;
     std::optional<NodeId> skip;
   } list_key_;

@@ -301,6 +301,52 @@ TEST_CASE("leaving out small objects' triangles that cover no pixel centre chang
   }
 }
 
+TEST_CASE("a draw list rebuilt after objects moved in the same view equals one built afresh") {
+  // 300 solids, some transparent; in a still view some move, change colour (one
+  // turns transparent) or shape between rebuilds.
+  WorkCell cell;
+  const char* types[] = {"cube", "cylinder", "sphere", "cone"};
+  for (int i = 0; i < 300; ++i) {
+    const Vector3 at((i % 20) * 500.0, (i / 20) * 500.0, 0);
+    const float alpha = i % 11 == 0 ? 0.5f : 1.0f;
+    switch (i % 4) {
+      case 0: add(cell, make(types[0], {{"width", 200}, {"depth", 120}, {"height", 150}}), "o" + std::to_string(i), at, {0.8f, 0.4f, 0.2f, alpha}); break;
+      case 1: add(cell, make(types[1], {{"radius", 80}, {"height", 200}}), "o" + std::to_string(i), at, {0.2f, 0.7f, 0.3f, alpha}); break;
+      case 2: add(cell, make(types[2], {{"radius", 100}}), "o" + std::to_string(i), at, {0.3f, 0.3f, 0.9f, alpha}); break;
+      default: add(cell, make(types[3], {{"base_radius", 90}, {"top_radius", 0}, {"height", 180}}), "o" + std::to_string(i), at, {0.7f, 0.7f, 0.2f, alpha});
+    }
+  }
+  render::GeometryCache cache;
+  cache.sync(cell.scene);
+  const render::Camera camera = render::framing_camera(cache.bounds(), render::StandardView::iso, true, 640, 360);
+  const render::DrawOptions options;
+  const std::optional<NodeId> skip = cell.scene.find("o7");
+  render::DrawList incremental;
+  render::build_draw_list(cache, camera, 640, 360, options, skip, incremental);
+  for (int round = 0; round < 4; ++round) {
+    CAPTURE(round);
+    for (int k = 0; k < 5; ++k) {
+      Object3D& o = cell.scene.object(*cell.scene.find("o" + std::to_string((round * 37 + k * 53) % 300)));
+      Pose p = o.origin();
+      p.translation() += Vector3(40.0 * (k + 1), -25.0 * round, 60.0 * k);
+      o.set_origin(p);
+    }
+    if (round == 1) cell.scene.object(*cell.scene.find("o12")).set_colour({0.9f, 0.1f, 0.1f, 0.4f});
+    if (round == 2) REQUIRE(cell.scene.object(*cell.scene.find("o13")).set("radius", 140.0));
+    cache.sync(cell.scene);
+    render::build_draw_list(cache, camera, 640, 360, options, skip, incremental, true);
+    render::DrawList fresh;
+    render::build_draw_list(cache, camera, 640, 360, options, skip, fresh);
+    CHECK(incremental.indices == fresh.indices);
+    CHECK(incremental.closed.count == fresh.closed.count);
+    CHECK(incremental.small_closed.count == fresh.small_closed.count);
+    CHECK(incremental.transparent.count == fresh.transparent.count);
+    CHECK(incremental.back_faces_left_out == fresh.back_faces_left_out);
+    CHECK(incremental.triangles_without_pixels == fresh.triangles_without_pixels);
+    CHECK(fresh.back_faces_left_out > 0);
+  }
+}
+
 TEST_CASE("the draw list is rebuilt only when the view or the cell changed") {
   WorkCell cell;
   add(cell, make("cube", {{"width", 300}, {"depth", 300}, {"height", 300}}), "a", Vector3(0, 0, 0), {0.8f, 0.3f, 0.2f, 1});
@@ -323,11 +369,12 @@ TEST_CASE("the draw list is rebuilt only when the view or the cell changed") {
   CHECK(second.back_faces_left_out > 0);
   CHECK(second.triangles < first.triangles);
   CHECK_FALSE(renderer.draw(cell.scene, s).draw_list_rebuilt);
-  // Move one object: rebuilt (twice), then kept.
+  // Move one object in the refined view: rebuilt refined at once, then kept.
   Object3D& a = cell.scene.object(*cell.scene.find("a"));
   a.set_origin(make_pose(Vector3(0, 0, 100)));
-  CHECK(renderer.draw(cell.scene, s).draw_list_rebuilt);
-  CHECK(renderer.draw(cell.scene, s).draw_list_rebuilt);
+  const render::FrameStats moved = renderer.draw(cell.scene, s);
+  CHECK(moved.draw_list_rebuilt);
+  CHECK(moved.back_faces_left_out > 0);
   CHECK_FALSE(renderer.draw(cell.scene, s).draw_list_rebuilt);
   // Options that leave nothing out: one build is final.
   s.draw.back_faces_left_out = false;
