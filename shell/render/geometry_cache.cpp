@@ -1,8 +1,12 @@
 #include "render/geometry_cache.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <mutex>
+#include <thread>
 
 #include "render/mesh_lod.hpp"
 
@@ -73,6 +77,36 @@ void GeometryCache::prepare(CachedMesh& c, bool animated) const {
     if (int(c.coarse.size()) + 1 >= kMaxLevelsOfDetail) break;
   }
   totals();
+}
+
+void GeometryCache::prepare_all(const std::vector<PendingPrepare>& work) const {
+  // ~70 us a mesh: the first sync of a 10,000-object cell is most of a second on one core.
+  const std::size_t threads = std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), 8);
+  if (threads < 2 || work.size() < 64) {
+    for (const PendingPrepare& w : work) prepare(*w.mesh, w.animated);
+    return;
+  }
+  constexpr std::size_t kChunk = 16;
+  std::atomic<std::size_t> next{0};
+  std::mutex failure_mutex;
+  std::exception_ptr failure;
+  const auto run = [&] {
+    try {
+      for (std::size_t first; (first = next.fetch_add(kChunk)) < work.size();)
+        for (std::size_t i = first; i < std::min(first + kChunk, work.size()); ++i)
+          prepare(*work[i].mesh, work[i].animated);
+    } catch (...) {
+      const std::lock_guard lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      next = work.size();
+    }
+  };
+  {
+    std::vector<std::jthread> helpers;
+    for (std::size_t t = 1; t < threads; ++t) helpers.emplace_back(run);
+    run();
+  }  // joined
+  if (failure) std::rethrow_exception(failure);
 }
 
 void GeometryCache::write_slot(ObjectSlot& s, const CachedMesh& c, const Colour& colour) {
@@ -160,7 +194,7 @@ CacheUpdate GeometryCache::sync(const Scene& scene) {
                         mesh.triangles == cached.mesh.triangles && mesh.normals == cached.mesh.normals;
       cached.mesh = std::move(mesh);
       if (!same) {
-        prepare(cached, cached.changed_at_sync + 1 == sync_count_);
+        to_prepare_.push_back({&cached, cached.changed_at_sync + 1 == sync_count_});
         cached.changed_at_sync = sync_count_;
       }
       cached.object = &obj;
@@ -170,6 +204,9 @@ CacheUpdate GeometryCache::sync(const Scene& scene) {
     if (cached.mesh.empty()) continue;
     entries.push_back({n, &cached, obj.revision(), &scene.world_T_node(n), fresh});
   }
+
+  prepare_all(to_prepare_);
+  to_prepare_.clear();
 
   bool layout = entries.size() != slots_.size();
   for (std::size_t i = 0; !layout && i < entries.size(); ++i) {

@@ -138,10 +138,17 @@ class GeometryCache {
   /// Levels of detail and closedness; `animated`: the triangles change every frame
   /// (a moving robot), so only the full mesh is kept, drawn without culling.
   void prepare(CachedMesh& cached, bool animated) const;
+  struct PendingPrepare {
+    CachedMesh* mesh;
+    bool animated;
+  };
+  /// prepare() for each, on all cores when there are many (independent meshes).
+  void prepare_all(const std::vector<PendingPrepare>& work) const;
   void write_slot(ObjectSlot& slot, const CachedMesh& mesh, const Colour& colour);
 
   std::vector<CachedMesh> meshes_;  // index: NodeId
   std::vector<SyncEntry> entries_;  // kept between syncs: no allocation per frame
+  std::vector<PendingPrepare> to_prepare_;
   std::vector<ObjectSlot> slots_;
   std::unordered_map<NodeId, std::size_t> slot_index_;
   std::vector<MeshVertex> vertices_;
