@@ -11,6 +11,12 @@
 // culling), "station" looks at one station from 6 m (what a user works in).
 // The cube grid of the earlier figures is kept as BM_frame_cubes.
 //
+// Figures (2026-12-13, 2 shared vCPUs, load average ~4 from other builds and a nice-10
+// fuzzer; median of --benchmark_repetitions=5; old = commit d2a360b run alongside):
+// 10k factory overview 12.9-14.1 ms wall, 4.3 ms main thread (old 19.7-25.2 ms, 9.5-11.6
+// ms; 116k -> 30k triangles sent: back faces and triangles between pixel centres left
+// out, same pixels); one object moving in it 15.3 ms (old 35.2 at load 6); station
+// view 14.7 ms; 10k cubes 16.4 ms; 1k factory 7.4 ms; case study one 10.7 ms.
 // Run: build-*/bin/bench-render  (LP_NUM_THREADS changes the figures, not the pixels)
 // Time is wall time; CPU is the whole process (llvmpipe rasterises on its own
 // threads); main_thread_ms is the benchmark thread alone. On a shared machine the
