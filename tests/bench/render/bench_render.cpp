@@ -9,7 +9,8 @@
 // guard panel. Two cameras: "overview" frames the whole cell (every object on
 // screen, most a few pixels: the worst case for level of detail and no help from
 // culling), "station" looks at one station from 6 m (what a user works in).
-// The cube grid of the earlier figures is kept as BM_frame_cubes.
+// The cube grid of the earlier figures is kept as BM_frame_cubes. BM_frame_factory_
+// orbiting turns the overview a little every frame (a user dragging the view).
 //
 // Figures (2026-12-13, 2 shared vCPUs, load average ~4 from other builds and a nice-10
 // fuzzer; median of --benchmark_repetitions=5; old = commit d2a360b run alongside):
@@ -194,7 +195,7 @@ enum class View { overview, station };
 
 /// `label` names the PNG of the last frame (see UKMS_BENCH_PNG_DIR).
 void run_frames(benchmark::State& state, const std::string& label, WorkCell& cell, bool moving,
-                View view = View::overview, bool culling_and_detail = true) {
+                View view = View::overview, bool culling_and_detail = true, bool orbiting = false) {
   auto gl = render::OsmesaContext::create(1280, 720);
   if (!gl) {
     state.SkipWithError(gl.error().message.c_str());
@@ -249,6 +250,8 @@ void run_frames(benchmark::State& state, const std::string& label, WorkCell& cel
   };
   const double main_start = thread_cpu_ms();
   for (auto _ : state) {
+    // Orbiting: the user drags the view (a new view every frame).
+    if (orbiting) frame.camera.orbit(0.002, 0);
     if (moving) {
       ++k;
       if (robot) {
@@ -301,6 +304,10 @@ void BM_frame_factory(benchmark::State& state) {
   run_frames(state, label, *cell, state.range(1) != 0, state.range(2) ? View::station : View::overview,
              state.range(3) != 0);
 }
+void BM_frame_factory_orbiting(benchmark::State& state) {
+  auto cell = factory_cell(int(state.range(0)));
+  run_frames(state, "factory_" + std::to_string(state.range(0)) + "_orbiting", *cell, false, View::overview, true, true);
+}
 void BM_frame_cubes(benchmark::State& state) {
   auto cell = grid_cell(int(state.range(0)));
   run_frames(state, "cubes_" + std::to_string(state.range(0)), *cell, state.range(1) != 0);
@@ -313,6 +320,7 @@ BENCHMARK(BM_frame_factory)
     ->Args({1000, 0, 0, 1})->Args({1000, 1, 0, 1})->Args({10000, 0, 0, 1})->Args({10000, 1, 0, 1})
     ->Args({10000, 0, 1, 1})->Args({10000, 0, 0, 0})->Args({10000, 0, 1, 0})
     ->ArgNames({"objects", "moving", "station_view", "cull_lod"})->Unit(benchmark::kMillisecond)->MinTime(1.0)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_frame_factory_orbiting)->Arg(10000)->ArgName("objects")->Unit(benchmark::kMillisecond)->MinTime(1.0)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_frame_cubes)
     ->Args({1000, 0})->Args({10000, 0})->Args({10000, 1})
     ->ArgNames({"objects", "moving"})->Unit(benchmark::kMillisecond)->MinTime(1.0)->MeasureProcessCPUTime()->UseRealTime();
