@@ -31,58 +31,58 @@ void main() {
 )";
 
 // A key light over the viewer's shoulder plus a head light: every standard view
-// reads well, and faces pointing away are lit as if seen from the front.
-constexpr const char* kMeshFragment = R"(#version 330 core
+// reads well, and faces pointing away are lit as if seen from the front. One GLSL
+// function for both mesh programs, after their #version line.
+constexpr const char* kLighting = R"(
 uniform vec3 u_eye;
 uniform vec3 u_view_dir;
 uniform vec3 u_key_light;
+vec3 lit(vec3 base, vec3 position, vec3 normal) {
+  vec3 n = normalize(normal);
+  vec3 v = u_view_dir;
+  if (u_eye != vec3(0.0)) v = normalize(u_eye - position);
+  if (dot(n, v) < 0.0) n = -n;
+  vec3 l = normalize(u_key_light);
+  float key = max(dot(n, l), 0.0);
+  float head = max(dot(n, v), 0.0);
+  float c = max(dot(n, normalize(l + v)), 0.0);
+  float c2 = c * c, c4 = c2 * c2, c8 = c4 * c4, c16 = c8 * c8;
+  float spec = c16 * c16 * c16 * 0.22;  // c^48 by squaring: llvmpipe's pow is log2, exp2 and polynomials
+  return base * (0.26 + 0.46 * key + 0.32 * head) + vec3(spec);
+}
+)";
+
+constexpr const char* kGlsl330 = "#version 330 core";
+
+// Lit per pixel.
+constexpr const char* kMeshFragment = R"(
 uniform vec4 u_tint;
 in vec3 v_position;
 in vec3 v_normal;
 in vec4 v_colour;
 out vec4 frag_colour;
 void main() {
-  vec3 n = normalize(v_normal);
-  vec3 v = u_view_dir;
-  if (u_eye != vec3(0.0)) v = normalize(u_eye - v_position);
-  if (dot(n, v) < 0.0) n = -n;
-  vec3 l = normalize(u_key_light);
-  float key = max(dot(n, l), 0.0);
-  float head = max(dot(n, v), 0.0);
-  float c = max(dot(n, normalize(l + v)), 0.0);
-  float c2 = c * c, c4 = c2 * c2, c8 = c4 * c4, c16 = c8 * c8;
-  float spec = c16 * c16 * c16 * 0.22;  // c^48 by squaring: llvmpipe's pow is log2, exp2 and polynomials
   vec3 base = mix(v_colour.rgb, u_tint.rgb, u_tint.a);
-  frag_colour = vec4(base * (0.26 + 0.46 * key + 0.32 * head) + vec3(spec), v_colour.a);
+  frag_colour = vec4(lit(base, v_position, v_normal), v_colour.a);
 }
 )";
 
-// The same lighting per vertex, for objects a few pixels across: one varying
-// instead of three, a fragment shader that only writes it.
-constexpr const char* kSmallMeshVertex = R"(#version 330 core
+// Lit per vertex, for objects a few pixels across: one varying instead of three, a
+// fragment shader that only writes it.
+constexpr const char* kSmallMeshVertex = R"(
 uniform mat4 u_view_proj;
-uniform vec3 u_eye;
-uniform vec3 u_view_dir;
-uniform vec3 u_key_light;
 in vec3 a_position;
 in vec3 a_normal;
 in vec4 a_colour;
 out vec4 v_colour;
 void main() {
-  vec3 n = normalize(a_normal);
-  vec3 v = u_view_dir;
-  if (u_eye != vec3(0.0)) v = normalize(u_eye - a_position);
-  if (dot(n, v) < 0.0) n = -n;
-  vec3 l = normalize(u_key_light);
-  float key = max(dot(n, l), 0.0);
-  float head = max(dot(n, v), 0.0);
-  float c = max(dot(n, normalize(l + v)), 0.0);
-  float c2 = c * c, c4 = c2 * c2, c8 = c4 * c4, c16 = c8 * c8;
-  float spec = c16 * c16 * c16 * 0.22;  // c^48 by squaring: llvmpipe's pow is log2, exp2 and polynomials
-  v_colour = vec4(a_colour.rgb * (0.26 + 0.46 * key + 0.32 * head) + vec3(spec), a_colour.a);
+  v_colour = vec4(lit(a_colour.rgb, a_position, a_normal), a_colour.a);
   gl_Position = u_view_proj * vec4(a_position, 1.0);
 }
 )";
+
+/// A mesh program's shader: the version line, the lighting, then `body`.
+std::string with_lighting(const char* body) { return std::string(kGlsl330) + kLighting + body; }
 
 constexpr const char* kSmallMeshFragment = R"(#version 330 core
 in vec4 v_colour;
@@ -183,10 +183,10 @@ Status SceneRenderer::init() {
     return Error{std::string("OpenGL 3.3 or newer is needed, the context offers ") + version};
   keep_freed_heap_memory();
 
-  auto mesh = ShaderProgram::create(kMeshVertex, kMeshFragment,
+  auto mesh = ShaderProgram::create(kMeshVertex, with_lighting(kMeshFragment).c_str(),
                                     {{kPosition, "a_position"}, {kNormal, "a_normal"}, {kColour, "a_colour"}});
   if (!mesh) return mesh.error();
-  auto small_mesh = ShaderProgram::create(kSmallMeshVertex, kSmallMeshFragment,
+  auto small_mesh = ShaderProgram::create(with_lighting(kSmallMeshVertex).c_str(), kSmallMeshFragment,
                                           {{kPosition, "a_position"}, {kNormal, "a_normal"}, {kColour, "a_colour"}});
   if (!small_mesh) return small_mesh.error();
   auto line = ShaderProgram::create(kLineVertex, kLineFragment, {{kPosition, "a_position"}, {kColour, "a_colour"}});
