@@ -157,20 +157,16 @@ IkResult IkSolver::solve(const Chain& chain, const Pose& base_T_tool, const IkOp
 
   // The plugin's answer is built where `result` lives, and every later return is `result`
   // itself, so the compiler builds it in the caller's storage: no IkResult is moved (path
-  // tracking calls this every step).
-  bool failed = false;
+  // tracking calls this every step). A failure has no solutions: what follows keeps it.
   IkResult result = [&] {
     try {
       return do_solve(chain, base_T_tool, options);
     } catch (const std::exception& e) {
-      failed = true;
       return fail(IkStatus::no_convergence, "solver '" + std::string(id()) + "' failed: " + e.what());
     } catch (...) {
-      failed = true;
       return fail(IkStatus::no_convergence, "solver '" + std::string(id()) + "' failed");
     }
   }();
-  if (failed) return result;
 
   const JointVector* reference = options.seed ? &*options.seed : nullptr;
   // In place: path tracking calls this every step, so no second list.

@@ -139,7 +139,7 @@ class GpfSolver final : public IkSolver {
       s.configuration = Configuration::from_thesis_index(i);
       s.flags = g.flags;
     }
-    if (raw.limit[0] != ReachLimit::none || raw.limit[1] != ReachLimit::none) result.message = reach_message(raw);
+    result.message = reach_message(raw);
     if (raw.count == 0) result.status = IkStatus::unreachable;
     return result;
   }
