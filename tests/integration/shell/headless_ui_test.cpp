@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "case_study_cell.hpp"
 #include "gui/headless_shell.hpp"
 #include "ukms/kinematics/forward.hpp"
 #include "ukms/scene/robot.hpp"
@@ -13,23 +14,7 @@
 namespace fs = std::filesystem;
 using namespace ukms;
 
-namespace {
-
-fs::path fresh_copy_of_case_study_one(const std::string& name) {
-  const fs::path dir = fs::path(UKMS_BINARY_DIR) / "test-output" / "shell";
-  fs::create_directories(dir);
-  const fs::path copy = dir / name;
-  fs::copy_file(fs::path(UKMS_SOURCE_DIR) / "examples" / "case_study_1.yaml", copy,
-                fs::copy_options::overwrite_existing);
-  return copy;
-}
-
-const Robot& robot_of(gui::Editor& editor) {
-  const WorkCell& cell = editor.document().cell();
-  return *as_robot(cell.scene.object(*cell.robot_node()));
-}
-
-}  // namespace
+using test::robot_of;
 
 TEST_CASE("pendant: Inverse lists the solver's eight solutions, then choose, learn, save, undo") {
   Registry registry;
@@ -38,7 +23,7 @@ TEST_CASE("pendant: Inverse lists the solver's eight solutions, then choose, lea
   REQUIRE_MESSAGE(made, (made ? "" : made.error().message));
   gui::HeadlessShell& shell = **made;
   gui::Editor& editor = shell.editor();
-  const fs::path file = fresh_copy_of_case_study_one("pendant_session.yaml");
+  const fs::path file = test::case_study_one_file("pendant_session.yaml");
   REQUIRE(editor.open(file));
   REQUIRE(shell.frames(3));
 
@@ -144,7 +129,7 @@ TEST_CASE("the headless editor draws the cell and its windows") {
   auto made = gui::HeadlessShell::create(registry, 640, 400);
   REQUIRE(made);
   gui::HeadlessShell& shell = **made;
-  REQUIRE(shell.editor().open(fresh_copy_of_case_study_one("draw.yaml")));
+  REQUIRE(shell.editor().open(test::case_study_one_file("draw.yaml")));
   REQUIRE(shell.frames(3));
   const render::Image img = shell.capture();
   int green = 0;

@@ -4,11 +4,9 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
+#include "case_study_cell.hpp"
 #include "gui/headless_shell.hpp"
-#include "scratch_dir.hpp"
 #include "ukms/io/cell_path.hpp"
 #include "ukms/scene/robot.hpp"
 #include "ukms/scene/target_point.hpp"
@@ -16,29 +14,7 @@
 namespace fs = std::filesystem;
 using namespace ukms;
 
-namespace {
-
-// Case study one with joint 6 limited to +-400 deg instead of +-180: two turns fit.
-fs::path case_study_one_with_two_turns_of_joint_6() {
-  std::ifstream in(fs::path(UKMS_SOURCE_DIR) / "examples" / "case_study_1.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
-  const std::string row6 = "d: 200, a: 0, alpha: 0, min: -180, max: 180}";
-  const auto at = yaml.find(row6);
-  REQUIRE(at != std::string::npos);
-  yaml.replace(at, row6.size(), "d: 200, a: 0, alpha: 0, min: -400, max: 400}");
-  const fs::path file = test::scratch_dir("shell-turns") / "two_turns.yaml";
-  std::ofstream(file) << yaml;
-  return file;
-}
-
-Robot& robot_of(gui::Editor& editor) {
-  WorkCell& cell = editor.document().cell();
-  return *as_robot(cell.scene.object(*cell.robot_node()));
-}
-
-}  // namespace
+using test::robot_of;
 
 TEST_CASE("Learn TP pins the chosen turn of a multi-turn joint; the path arrives on it") {
   Registry registry;
@@ -47,7 +23,10 @@ TEST_CASE("Learn TP pins the chosen turn of a multi-turn joint; the path arrives
   REQUIRE_MESSAGE(made, (made ? "" : made.error().message));
   gui::HeadlessShell& shell = **made;
   gui::Editor& editor = shell.editor();
-  const fs::path file = case_study_one_with_two_turns_of_joint_6();
+  // Case study one with joint 6 limited to +-400 deg instead of +-180: two turns fit.
+  const fs::path file =
+      test::case_study_one_file("two_turns.yaml", "d: 200, a: 0, alpha: 0, min: -180, max: 180}",
+                                "d: 200, a: 0, alpha: 0, min: -400, max: 400}");
   REQUIRE(editor.open(file));
   REQUIRE(shell.frames(2));
   const std::string robot_name =

@@ -5,12 +5,10 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "built_plugins.hpp"
+#include "case_study_cell.hpp"
 #include "gui/headless_shell.hpp"
-#include "scratch_dir.hpp"
 #include "ukms/io/cell_path.hpp"
 #include "ukms/scene/robot.hpp"
 
@@ -18,26 +16,6 @@ namespace fs = std::filesystem;
 using namespace ukms;
 
 namespace {
-
-std::string case_study_one_text() {
-  std::ifstream in(fs::path(UKMS_SOURCE_DIR) / "examples" / "case_study_1.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-/// Case study one written to this process' scratch folder, with `from` replaced by `to`.
-fs::path cell_file(const std::string& name, const std::string& from = "", const std::string& to = "") {
-  std::string text = case_study_one_text();
-  if (!from.empty()) {
-    const auto at = text.find(from);
-    REQUIRE_MESSAGE(at != std::string::npos, "case_study_1.yaml no longer holds '" << from << "'");
-    text.replace(at, from.size(), to);
-  }
-  const fs::path file = test::scratch_dir("shell") / name;
-  std::ofstream(file) << text;
-  return file;
-}
 
 std::vector<std::string> targets_of(const Path& path) {
   std::vector<std::string> names;
@@ -51,10 +29,7 @@ const Path& the_path(gui::Editor& editor) {
   return *p;
 }
 
-JointVector robot_joints(gui::Editor& editor) {
-  const WorkCell& cell = editor.document().cell();
-  return as_robot(cell.scene.object(*cell.robot_node()))->joints();
-}
+JointVector robot_joints(gui::Editor& editor) { return test::robot_of(editor).joints(); }
 
 /// Same joints to 1e-6 rad (trajectory samples end on the solved targets).
 void check_joints(const JointVector& got, const JointVector& want) {
@@ -80,7 +55,7 @@ std::unique_ptr<gui::HeadlessShell> shell_with_paths_open(const fs::path& file) 
 }  // namespace
 
 TEST_CASE("path panel: reorder, rename, delete, move type and speed reach the saved file") {
-  const fs::path file = cell_file("path_edits.yaml");
+  const fs::path file = test::case_study_one_file("path_edits.yaml");
   auto owned = shell_with_paths_open(file);
   gui::HeadlessShell& shell = *owned;
   gui::Editor& editor = shell.editor();
@@ -141,7 +116,7 @@ TEST_CASE("path panel: reorder, rename, delete, move type and speed reach the sa
 }
 
 TEST_CASE("simulation: step and play move the robot along the solved trajectory, pause holds, stop restores") {
-  const fs::path file = cell_file("simulation.yaml");
+  const fs::path file = test::case_study_one_file("simulation.yaml");
   auto owned = shell_with_paths_open(file);
   gui::HeadlessShell& shell = *owned;
   gui::Editor& editor = shell.editor();
@@ -215,7 +190,8 @@ TEST_CASE("simulation: step and play move the robot along the solved trajectory,
 
 TEST_CASE("simulation: a target out of reach is listed as a finding, as the path module reports it") {
   // P3 moved 3 m further out: no IRB6400 solution there.
-  const fs::path file = cell_file("unreachable.yaml", "xyz: [1399.5, -250.25, 875.5]", "xyz: [4399.5, -250.25, 875.5]");
+  const fs::path file = test::case_study_one_file("unreachable.yaml", "xyz: [1399.5, -250.25, 875.5]",
+                                                  "xyz: [4399.5, -250.25, 875.5]");
   auto owned = shell_with_paths_open(file);
   gui::HeadlessShell& shell = *owned;
   gui::Editor& editor = shell.editor();
