@@ -21,7 +21,11 @@ cd "$build/logs"
 # no allocation stacks at all (0), a sixth faster and a fifth of the memory; a finding
 # keeps its reproducer in artifacts-NAME/, and tests/fuzz/replay (or the fuzz binary
 # with the file as argument and the default ASAN_OPTIONS) prints the full stacks.
-export ASAN_OPTIONS=detect_leaks=1:malloc_context_size=0
+# quarantine_size_mb=16: freed memory still waits 16 MB of later frees before reuse
+# (one execution frees far less, so a use after free within it is still caught);
+# the default 256 MB quarantine made recycling cold chunks a tenth of the time and
+# held each process at ~470 MB instead of ~85 MB.
+export ASAN_OPTIONS=detect_leaks=1:malloc_context_size=0:quarantine_size_mb=16
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 date -u +"start %FT%TZ" > "fuzz-$name.log"
 status=0
