@@ -62,3 +62,42 @@ TEST_CASE("saving into a folder that does not exist fails with the path named") 
   CHECK(s.message().find("no such folder") != std::string::npos);
   CHECK_FALSE(fs::exists(file));
 }
+
+TEST_CASE("a save keeps the replaced file's permissions") {
+  auto cell = load_work_cell(test::example_path("case_study_2.yaml"), test::built_plugins());
+  REQUIRE(cell.has_value());
+  const fs::path dir = fresh_dir("mode");
+  for (const fs::perms mode : {fs::perms::owner_read | fs::perms::owner_write,
+                               fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
+                                   fs::perms::group_write}) {
+    const fs::path file = dir / "cell.yaml";
+    std::ofstream(file) << "ukms: 1\n";
+    fs::permissions(file, mode);
+    REQUIRE(save_work_cell(*cell, file).is_ok());
+    CHECK(fs::status(file).permissions() == mode);
+    CHECK(*read_file(file) == work_cell_to_yaml(*cell));
+  }
+}
+
+TEST_CASE("a save through a symbolic link replaces the linked file and keeps the link") {
+  auto cell = load_work_cell(test::example_path("case_study_2.yaml"), test::built_plugins());
+  REQUIRE(cell.has_value());
+  const fs::path dir = fresh_dir("link");
+  fs::create_directories(dir / "cells");
+  const fs::path real = dir / "cells" / "cell.yaml";
+  const std::string original = "ukms: 1\n# linked\n";
+  std::ofstream(real) << original;
+  const fs::path link = dir / "project.yaml";
+  fs::create_symlink(fs::path("cells") / "cell.yaml", link);  // relative, as users make them
+
+  inject_atomic_write_fault(AtomicWriteFault::rename);
+  REQUIRE_FALSE(save_work_cell(*cell, link).is_ok());
+  CHECK(*read_file(real) == original);
+  CHECK(files_in(dir / "cells") == 1);
+
+  REQUIRE(save_work_cell(*cell, link).is_ok());
+  CHECK(fs::is_symlink(link));
+  CHECK(*read_file(real) == work_cell_to_yaml(*cell));
+  CHECK(files_in(dir / "cells") == 1);
+  CHECK(files_in(dir) == 2);  // the link and the folder: no temporary beside the link
+}
