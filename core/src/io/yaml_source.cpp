@@ -8,7 +8,7 @@ namespace {
 constexpr int kMaxCompareDepth = 256;  // deeper data is compared as different (kept as data)
 
 struct Line {
-  std::size_t begin = 0, end = 0;  // end: before '\n' (and before a '\r' ending the line)
+  std::size_t begin = 0, end = 0;  // end: before '\n' and any '\r's that end the line
   std::size_t first = 0;           // first character that is not a space; == end when blank
   int column() const { return static_cast<int>(first - begin); }
   bool blank() const { return first == end; }
@@ -18,7 +18,10 @@ Line line_at(std::string_view s, std::size_t begin) {
   Line l;
   l.begin = begin;
   l.end = std::min(s.find('\n', begin), s.size());
-  if (l.end > begin && s[l.end - 1] == '\r') --l.end;
+  // Every '\r' before the break goes, not just a CRLF's one: a kept line then never
+  // ends in '\r', so the text is the same after each save (with one '\r' dropped per
+  // line, "a\r\r\n" saved as "a\r\n" and then as "a\n"; found by fuzz-cell_yaml).
+  while (l.end > begin && s[l.end - 1] == '\r') --l.end;
   l.first = begin;
   while (l.first < l.end && s[l.first] == ' ') ++l.first;
   return l;
