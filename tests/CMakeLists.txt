@@ -12,13 +12,15 @@ target_compile_definitions(ukms-test-main PUBLIC
 
 # ukms_add_test_suite(<name> SOURCES <src>... [LIBRARIES <lib>...] [DEPENDS <target>...])
 # One executable per suite (test-<name>); each doctest case is its own CTest test.
+# The environment a test needs is set by its main (support/test_main.cpp): a list
+# in PROPERTIES does not survive doctest's discovery (only its first item did).
+# Test names must not contain ';' (discovery splits them; the main then fails).
 function(ukms_add_test_suite name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES;DEPENDS" ${ARGN})
   add_executable(test-${name} ${ARG_SOURCES})
   target_link_libraries(test-${name} PRIVATE ukms-test-main ${ARG_LIBRARIES})
   add_dependencies(test-${name} ukms ukms-plugins ${ARG_DEPENDS})
-  doctest_discover_tests(test-${name} TEST_PREFIX "${name}: "
-    PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1;UKMS_PLUGIN_PATH=")
+  doctest_discover_tests(test-${name} TEST_PREFIX "${name}: ")
 endfunction()
 
 # Every folder under unit/, integration/ and plugins/ is built: with its own

@@ -200,7 +200,7 @@ TEST_CASE("ik --json on an unreachable target: status, message with the distance
   CHECK(j["message"].get<std::string>().find("mm beyond the stretched arm") != std::string::npos);
 }
 
-TEST_CASE("two robots: --robot picks one; world poses differ by the robot's placement") {
+TEST_CASE("two robots: --robot picks one, world poses differ by the robot's placement") {
   const Run left = run_ukms("fk " + kTwoRobots + " --robot left --joints 0 90 0 0 0 0 --json");
   const Run right = run_ukms("fk " + kTwoRobots + " --robot right --joints 0 90 0 0 0 0 --json");
   REQUIRE(left.code == 0);

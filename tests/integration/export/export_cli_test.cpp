@@ -94,7 +94,7 @@ TEST_CASE("ukms export: case study 2 either exports lint-clean or names the move
   }
 }
 
-TEST_CASE("ukms export: an unknown format lists the formats; bad input exits non-zero") {
+TEST_CASE("ukms export: an unknown format lists the formats, bad input exits non-zero") {
   const Run list = run(cell("case_study_1.yaml") + " --format nope -o " + scratch("nope").string());
   CHECK(list.code == 1);
   for (const char* format : kFormats) CHECK(list.output.find(std::string("  ") + format) != std::string::npos);

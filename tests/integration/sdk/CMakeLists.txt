@@ -28,4 +28,4 @@ target_link_libraries(test-sdk_e2e PRIVATE ukms-test-main nlohmann_json::nlohman
 target_compile_definitions(test-sdk_e2e PRIVATE UKMS_SDK_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work")
 add_dependencies(test-sdk_e2e ukms ukms-plugins)
 doctest_discover_tests(test-sdk_e2e TEST_PREFIX "sdk e2e: "
-  PROPERTIES FIXTURES_REQUIRED ukms_sdk_install RUN_SERIAL ON ENVIRONMENT "UKMS_PLUGIN_PATH=;LP_NUM_THREADS=1")
+  PROPERTIES FIXTURES_REQUIRED ukms_sdk_install RUN_SERIAL ON)

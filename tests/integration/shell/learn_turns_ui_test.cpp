@@ -16,7 +16,7 @@ using namespace ukms;
 
 using test::robot_of;
 
-TEST_CASE("Learn TP pins the chosen turn of a multi-turn joint; the path arrives on it") {
+TEST_CASE("Learn TP pins the chosen turn of a multi-turn joint, and the path arrives on it") {
   Registry registry;
   registry.discover({.directories = {UKMS_PLUGIN_DIR}, .default_locations = false});
   auto made = gui::HeadlessShell::create(registry, 1280, 720);

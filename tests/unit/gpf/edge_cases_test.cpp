@@ -155,7 +155,7 @@ TEST_CASE("elbow stretched and folded: clamped, flagged, both elbows equal") {
   }
 }
 
-TEST_CASE("a hair out of reach is clamped onto the boundary; a real one is unreachable with the distance") {
+TEST_CASE("a hair out of reach is clamped onto the boundary, a real one is unreachable with the distance") {
   const Chain chain = irb6400();
   // Tool pointing along base z: the wrist centre is the tool point minus d6 = 200 along z.
   const double reach = 950.0 + std::hypot(225.0, 1300.0);  // |a2| + sqrt(a3^2 + d4^2)

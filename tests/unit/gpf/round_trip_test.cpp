@@ -23,7 +23,7 @@ double joint_gap(const JointVector& a, const JointVector& b) {
 
 }  // namespace
 
-TEST_CASE("round trips: FK(q) solved back contains q; every solution FK-valid") {
+TEST_CASE("round trips: FK(q) solved back contains q, every solution FK-valid") {
   const IkSolver& solver = gpf_solver();
   for (const NamedChain& robot : gpf_robots()) {
     CAPTURE(robot.name);

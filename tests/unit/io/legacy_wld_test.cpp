@@ -102,7 +102,7 @@ TEST_CASE("import of Appendix 2: GPF robot with its Selection, Joint0 as the bas
   CHECK(cell.paths[0].robot == "ABB IRB6400");
 }
 
-TEST_CASE("rows that the Selection does not describe become a robot.dh; the Selection is kept") {
+TEST_CASE("rows that the Selection does not describe become a robot.dh, and the Selection is kept") {
   const std::string text = replace(appendix2(), "Joint3 <0.000000 90.000000", "Joint3 <0.000000 45.000000");
   std::vector<std::string> warnings;
   WorkCell cell = import_ok(text, &warnings);

@@ -157,7 +157,7 @@ TEST_CASE("fast_atan2: exact at the axes, with std::atan2's signed zeros and qua
   }
 }
 
-TEST_CASE("fast_atan2: stays in [-pi, pi]; subnormal, huge and non-finite input") {
+TEST_CASE("fast_atan2: stays in [-pi, pi] for subnormal, huge and non-finite input") {
   for (const Build& build : builds()) {
     CAPTURE(build.name);
     const Atan2 atan2_under_test = build.atan2;

@@ -36,7 +36,7 @@ TEST_CASE("choice: the first target starts from the current joints, then from th
   }
 }
 
-TEST_CASE("choice: solutions outside the limits are not chosen; none inside is unreachable") {
+TEST_CASE("choice: solutions outside the limits are not chosen, and none inside means unreachable") {
   const IkSolver& solver = PlanarSolver();
   SUBCASE("the nearer one is outside") {
     // Joint 1 at most 30 deg: the elbow-negative solution of A has q1 > 30.
@@ -208,7 +208,7 @@ TEST_CASE("choice: pinned turns put a joint of more than one turn where the pin 
   }
 }
 
-TEST_CASE("path: a linear move cannot change the turns a target pins; a joint move can") {
+TEST_CASE("path: a linear move cannot change the turns a target pins, a joint move can") {
   PlanarCell c(planar_chain(deg_to_rad(-400), deg_to_rad(400)));
   const Chain& chain = c.arm().chain();
   c.target("A", forward_kinematics(chain, joints_deg({20, 70, -40})));

@@ -70,7 +70,7 @@ TEST_CASE("zones: a joint move blends into the next joint move while the tool is
   CHECK(slowest_near_b > 0.05);  // and keeps moving there (rad/s)
 }
 
-TEST_CASE("zones: joint and linear moves blend into each other; the line stays straight outside the zones") {
+TEST_CASE("zones: joint and linear moves blend into each other, and the line stays straight outside the zones") {
   ThreeTargets t;
   Path& path = t.c.path({{"A", MoveType::joint}, {"B", MoveType::linear}, {"C", MoveType::joint}});
   const PathSolution fine = t.c.solve(path);

@@ -162,7 +162,7 @@ TEST_CASE("max_solutions ends all mode on a redundant arm") {
   CHECK(r.restarts < o.max_restarts);
 }
 
-TEST_CASE("the same random_seed gives the same answer; the solver is reentrant") {
+TEST_CASE("the same random_seed gives the same answer, and the solver is reentrant") {
   NumericPlugin p;
   const Chain chain = ur5();
   std::mt19937_64 rng(64);
