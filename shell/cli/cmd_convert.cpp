@@ -2,7 +2,8 @@
 // or a YAML cell loaded and saved again (the round trip that must lose nothing:
 // objects of absent plugins and unknown keys are written back as they were).
 // Warnings go to stderr (or into the JSON). Exit 2 when IN cannot be read or OUT
-// cannot be written; OUT is then left as it was (the save is atomic).
+// cannot be written; OUT is then left as it was (the save is atomic). OUT "-" is
+// standard output.
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -13,12 +14,18 @@ namespace ukms::cli {
 
 int run_convert(Context& ctx) {
   if (ctx.args.positional.size() != 1) {
-    *ctx.err << ctx.program << ": expects one input file (IN)\nusage: ukms convert IN -o OUT\n";
+    *ctx.err << ctx.program << ": expects one input file (IN)\nusage: ukms convert IN -o OUT|-\n";
     return kExitUsage;
   }
   const auto out = ctx.args.value("-o");
   if (!out || out->empty()) {
-    *ctx.err << ctx.program << ": missing -o OUT\nusage: ukms convert IN -o OUT\n";
+    *ctx.err << ctx.program << ": missing -o OUT\nusage: ukms convert IN -o OUT|-\n";
+    return kExitUsage;
+  }
+  // "-o -": the YAML to standard output, for pipes (ukms convert old.wld -o - | less).
+  const bool to_stdout = *out == "-";
+  if (to_stdout && ctx.json) {
+    *ctx.err << ctx.program << ": -o - and --json both write to standard output; choose one\n";
     return kExitUsage;
   }
   if (int rc = ctx.load_plugins(); rc != kExitOk) return rc;
@@ -32,6 +39,10 @@ int run_convert(Context& ctx) {
   }
   if (!ctx.json)
     for (const std::string& w : warnings) *ctx.err << ctx.program << ": warning: " << w << "\n";
+  if (to_stdout) {
+    *ctx.out << work_cell_to_yaml(*cell);
+    return kExitOk;
+  }
   if (Status s = save_work_cell(*cell, *out); !s) {
     *ctx.err << ctx.program << ": " << s.message() << "\n";
     return kExitInput;

@@ -18,7 +18,7 @@ std::span<const Command> commands() {
         {"--all-turns", 0, false}, {"--world", 0, false}, {"--controller", 0, false}},
        &run_ik},
       {"convert", "legacy .wld to a YAML work cell, or YAML to YAML (load and save: loses nothing)",
-       "ukms convert IN -o OUT [--json]", {{"-o", 1, false}}, &run_convert},
+       "ukms convert IN -o OUT|- [--json]", {{"-o", 1, false}}, &run_convert},
       {"render", "headless picture of a work cell (OSMesa): standard views, joints, size",
        "ukms render CELL -o FILE.png [--view iso|front|side|top] [--size WxH] [--joints J1..Jn]\n"
        "       [--robot NAME] [--projection perspective|orthographic] [--link-frames] [--no-grid]",

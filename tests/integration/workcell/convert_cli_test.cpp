@@ -98,12 +98,32 @@ TEST_CASE("convert: usage errors exit 1") {
   CHECK(convert("-o x.yaml").exit_code == 1);                                      // no IN
 }
 
-TEST_CASE("convert --json reports counts and warnings; an unknown type is kept") {
+TEST_CASE("convert --json reports counts and warnings, and an unknown type is kept") {
   const fs::path in = work_dir() / "unknown.yaml", out = work_dir() / "unknown-out.yaml";
   std::ofstream(in) << "ukms: 1\nobjects:\n  - {type: vendor.thing, name: t, size: 3}\n";
   const Run r = convert("'" + in.string() + "' -o '" + out.string() + "' --json");
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.find("\"objects\": 1") != std::string::npos);
   CHECK(r.out.find("vendor.thing") != std::string::npos);  // the warning
-  CHECK(slurp(out).find("- type: vendor.thing\n    name: t\n    size: 3\n") != std::string::npos);
+  CHECK(slurp(out).find("  - {type: vendor.thing, name: t, size: 3}\n") != std::string::npos);  // as written
+}
+
+TEST_CASE("convert -o - writes the YAML to standard output and warnings to standard error") {
+  const Run r = convert("'" + source("examples/legacy/case_study_1.wld") + "' -o -");
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out == slurp(source("examples/legacy/case_study_1.yaml")));
+
+  const fs::path in = work_dir() / "unknown-stdout.yaml";
+  std::ofstream(in) << "ukms: 1\nobjects:\n  - {type: vendor.thing, name: t}\n";
+  const Run kept = convert("'" + in.string() + "' -o -");
+  REQUIRE(kept.exit_code == 0);
+  CHECK(kept.out.find("  - {type: vendor.thing, name: t}\n") != std::string::npos);
+  CHECK(kept.out.find("warning") == std::string::npos);
+  CHECK(kept.err.find("vendor.thing") != std::string::npos);
+
+  const Run both = convert("'" + in.string() + "' -o - --json");  // both want standard output
+  CHECK(both.exit_code == 1);
+  CHECK(both.out.empty());
+  CHECK(both.err.find("--json") != std::string::npos);
 }
