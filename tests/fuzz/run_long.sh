@@ -29,13 +29,16 @@ export ASAN_OPTIONS=detect_leaks=1:malloc_context_size=0:quarantine_size_mb=16
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 date -u +"start %FT%TZ" > "fuzz-$name.log"
 status=0
-fork=""
-[ "$workers" -gt 1 ] && fork="-fork=$workers"
+# Fork mode passes the flags to every job: with -seed=1 each job would draw the
+# same mutations, so there each job seeds itself (a run is not reproducible anyway,
+# the jobs' timing decides what each one gets).
+mode="-seed=1"
+[ "$workers" -gt 1 ] && mode="-fork=$workers"
 # -entropic=0: over the grown corpus, entropic scheduling's feature-frequency
 # bookkeeping took a third of the time (perf); the mutations are the same.
-/usr/bin/time -v "$build/bin/fuzz-$name" $fork -runs=10000000 -max_total_time="$secs" -max_len=8192 -timeout=10 \
+/usr/bin/time -v "$build/bin/fuzz-$name" $mode -runs=10000000 -max_total_time="$secs" -max_len=8192 -timeout=10 \
   -entropic=0 \
-  -rss_limit_mb=2048 -detect_leaks=1 -seed=1 -print_final_stats=1 -artifact_prefix="artifacts-$name/" \
+  -rss_limit_mb=2048 -detect_leaks=1 -print_final_stats=1 -artifact_prefix="artifacts-$name/" \
   "corpus-$name" "$src/corpus/$name" >> "fuzz-$name.log" 2>&1 || status=$?
 echo "exit $status" >> "fuzz-$name.log"
 date -u +"end %FT%TZ" >> "fuzz-$name.log"
