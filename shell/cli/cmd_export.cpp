@@ -93,20 +93,24 @@ int run_export(Context& ctx) {
     return kExitInput;
   }
   std::error_code ec;
-  std::filesystem::create_directories(*out_dir, ec);
+  const bool created = std::filesystem::create_directories(*out_dir, ec);
   if (ec) {
     *ctx.err << ctx.program << ": cannot create '" << *out_dir << "': " << ec.message() << "\n";
     return kExitInput;
   }
+  // All files or none: a program's files (KUKA .src and .dat, the parts of a split
+  // program) must never mix with those of an earlier export.
+  std::vector<FileToWrite> to_write;
+  for (const ExportedFile& f : *files) to_write.push_back({std::filesystem::path(*out_dir) / f.name, f.content});
+  if (Status s = write_files_atomically(to_write); !s) {
+    *ctx.err << ctx.program << ": " << s.message() << "\n";
+    if (created) std::filesystem::remove(*out_dir, ec);  // only if still empty
+    return kExitInput;
+  }
   nlohmann::json written = nlohmann::json::array();
-  for (const ExportedFile& f : *files) {
-    const std::filesystem::path target = std::filesystem::path(*out_dir) / f.name;
-    if (Status s = write_file_atomically(target, f.content); !s) {
-      *ctx.err << ctx.program << ": " << s.message() << "\n";
-      return kExitInput;
-    }
-    written.push_back({{"file", target.string()}, {"bytes", f.content.size()}});
-    if (!ctx.json) *ctx.out << target.string() << "  (" << f.content.size() << " bytes)\n";
+  for (const FileToWrite& f : to_write) {
+    written.push_back({{"file", f.path.string()}, {"bytes", f.content.size()}});
+    if (!ctx.json) *ctx.out << f.path.string() << "  (" << f.content.size() << " bytes)\n";
   }
   if (ctx.json)
     *ctx.out << nlohmann::json{{"format", std::string(exporter->id())}, {"path", path->name},

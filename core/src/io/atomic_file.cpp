@@ -10,11 +10,13 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <vector>
 
 namespace ukms {
 namespace {
 
 std::atomic<AtomicWriteFault> g_fault{AtomicWriteFault::none};
+std::atomic<int> g_files_before_fault{0};
 
 std::string errno_text() { return std::strerror(errno); }
 
@@ -53,26 +55,42 @@ void sync_folder(const std::filesystem::path& dir) {
 
 }  // namespace
 
-void inject_atomic_write_fault(AtomicWriteFault fault) { g_fault = fault; }
+void inject_atomic_write_fault(AtomicWriteFault fault, int files_before) {
+  g_files_before_fault = files_before;
+  g_fault = fault;
+}
 
-Status write_file_atomically(const std::filesystem::path& path, std::string_view content) {
-  const AtomicWriteFault fault = g_fault.exchange(AtomicWriteFault::none);
-  const std::filesystem::path target = through_links(path);
-  const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : ".";
-  std::filesystem::path tmp;
-  const int fd = open_temporary(dir, target.filename().string(), tmp);
+namespace {
+
+// The fault injected for the next file, if its turn has come.
+AtomicWriteFault next_fault() {
+  if (g_files_before_fault > 0) {
+    --g_files_before_fault;
+    return AtomicWriteFault::none;
+  }
+  return g_fault.exchange(AtomicWriteFault::none);
+}
+
+// A file written to its temporary, flushed to disk, not yet in place.
+struct Staged {
+  std::filesystem::path shown;  // the path as the caller named it, for messages
+  std::filesystem::path target, tmp;
+  AtomicWriteFault fault;
+};
+
+Expected<Staged> stage(const std::filesystem::path& path, std::string_view content, AtomicWriteFault fault) {
+  Staged staged{path, through_links(path), {}, fault};
+  const std::filesystem::path dir = staged.target.has_parent_path() ? staged.target.parent_path() : ".";
+  const int fd = open_temporary(dir, staged.target.filename().string(), staged.tmp);
   if (fd < 0) return Error{"cannot write '" + path.string() + "': " + errno_text()};
   auto fail = [&](const std::string& why) {
     ::close(fd);
-    ::unlink(tmp.c_str());
-    return Status(Error{"cannot write '" + path.string() + "': " + why});
+    ::unlink(staged.tmp.c_str());
+    return Error{"cannot write '" + path.string() + "': " + why};
   };
   std::size_t done = 0;
   while (done < content.size()) {
-    if (fault == AtomicWriteFault::write) {
-      errno = ENOSPC;
-      return fail(errno_text() + " (injected)");
-    }
+    if (fault == AtomicWriteFault::write) break;
     const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
     if (n < 0) {
       if (errno == EINTR) continue;
@@ -80,26 +98,60 @@ Status write_file_atomically(const std::filesystem::path& path, std::string_view
     }
     done += static_cast<std::size_t>(n);
   }
-  struct stat existing {};
-  // A replaced file keeps its permissions (a private or group-writable cell stays so).
-  if (::stat(target.c_str(), &existing) == 0 && ::fchmod(fd, existing.st_mode & 07777) != 0)
-    return fail(errno_text());
-  if (fault == AtomicWriteFault::write) {  // empty content: the write stage still fails
+  if (fault == AtomicWriteFault::write) {
     errno = ENOSPC;
     return fail(errno_text() + " (injected)");
   }
+  struct stat existing {};
+  // A replaced file keeps its permissions (a private or group-writable cell stays so).
+  if (::stat(staged.target.c_str(), &existing) == 0 && ::fchmod(fd, existing.st_mode & 07777) != 0)
+    return fail(errno_text());
   if (::fsync(fd) != 0) return fail(errno_text());
   if (::close(fd) != 0) {
-    ::unlink(tmp.c_str());
+    ::unlink(staged.tmp.c_str());
     return Error{"cannot write '" + path.string() + "': " + errno_text()};
   }
-  if (fault == AtomicWriteFault::rename || ::rename(tmp.c_str(), target.c_str()) != 0) {
-    const std::string why = fault == AtomicWriteFault::rename ? "rename failed (injected)" : errno_text();
-    ::unlink(tmp.c_str());
-    return Error{"cannot replace '" + path.string() + "': " + why};
+  return staged;
+}
+
+Status put_in_place(const Staged& s) {
+  if (s.fault == AtomicWriteFault::rename || ::rename(s.tmp.c_str(), s.target.c_str()) != 0) {
+    const std::string why = s.fault == AtomicWriteFault::rename ? "rename failed (injected)" : errno_text();
+    ::unlink(s.tmp.c_str());
+    return Error{"cannot replace '" + s.shown.string() + "': " + why};
   }
-  sync_folder(dir);
+  sync_folder(s.target.has_parent_path() ? s.target.parent_path() : ".");
   return Status::ok();
+}
+
+}  // namespace
+
+Status write_files_atomically(std::span<const FileToWrite> files) {
+  std::vector<Staged> staged;
+  staged.reserve(files.size());
+  auto discard_from = [&](std::size_t first) {
+    for (std::size_t i = first; i < staged.size(); ++i) ::unlink(staged[i].tmp.c_str());
+  };
+  for (const FileToWrite& f : files) {
+    auto s = stage(f.path, f.content, next_fault());
+    if (!s) {
+      discard_from(0);
+      return s.error();
+    }
+    staged.push_back(std::move(*s));
+  }
+  for (std::size_t i = 0; i < staged.size(); ++i) {
+    if (Status placed = put_in_place(staged[i]); !placed) {
+      discard_from(i + 1);
+      return placed;
+    }
+  }
+  return Status::ok();
+}
+
+Status write_file_atomically(const std::filesystem::path& path, std::string_view content) {
+  const FileToWrite one{path, content};
+  return write_files_atomically({&one, 1});
 }
 
 Expected<std::string> read_file(const std::filesystem::path& path) {

@@ -6,6 +6,8 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sys/wait.h>
 
 #include "ukms/io/atomic_file.hpp"
@@ -113,4 +115,24 @@ TEST_CASE("ukms export: an unknown format lists the formats, bad input exits non
   const Run bad_setting = run(cell("case_study_1.yaml") + " --format fanuc-ls --set fanuc.turn_joints=9 -o " + scratch("set").string());
   CHECK(bad_setting.code == 2);
   CHECK(bad_setting.output.find("fanuc.turn_joints") != std::string::npos);
+}
+
+TEST_CASE("ukms export: a file that cannot be written leaves the earlier export whole") {
+  const fs::path out = scratch("all-or-none");
+  const std::string args = cell("case_study_1.yaml") + " --format kuka-krl -o " + out.string();
+  REQUIRE(run(args).code == 0);
+  std::ifstream src_in(out / "cube_edge.src");
+  const std::string src((std::istreambuf_iterator<char>(src_in)), std::istreambuf_iterator<char>());
+  // The .dat now names a folder that does not exist: its temporary cannot be made.
+  fs::remove(out / "cube_edge.dat");
+  fs::create_symlink("/nonexistent-ukms-folder/cube_edge.dat", out / "cube_edge.dat");
+  std::ofstream(out / "cube_edge.src", std::ios::trunc) << "the earlier export\n";
+
+  const Run failed = run(args);
+  CHECK(failed.code == 2);
+  CHECK(failed.output.find("cube_edge.dat") != std::string::npos);
+  std::ifstream again(out / "cube_edge.src");
+  CHECK(std::string((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>()) ==
+        "the earlier export\n");
+  CHECK(src.find("DEF cube_edge") != std::string::npos);  // the first export was a real one
 }

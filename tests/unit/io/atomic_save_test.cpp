@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include <unistd.h>
 
@@ -100,4 +101,25 @@ TEST_CASE("a save through a symbolic link replaces the linked file and keeps the
   CHECK(*read_file(real) == work_cell_to_yaml(*cell));
   CHECK(files_in(dir / "cells") == 1);
   CHECK(files_in(dir) == 2);  // the link and the folder: no temporary beside the link
+}
+
+TEST_CASE("a set of files is written all or none: a failure while writing the second keeps both") {
+  const fs::path dir = fresh_dir("set");
+  const fs::path src = dir / "PROG.src", dat = dir / "PROG.dat";
+  std::ofstream(src) << "old src\n";
+  std::ofstream(dat) << "old dat\n";
+  const std::vector<FileToWrite> files{{src, "new src\n"}, {dat, "new dat\n"}};
+
+  inject_atomic_write_fault(AtomicWriteFault::write, /*files_before=*/1);
+  const Status failed = write_files_atomically(files);
+  REQUIRE_FALSE(failed.is_ok());
+  CHECK(failed.message().find(dat.string()) != std::string::npos);
+  CHECK(*read_file(src) == "old src\n");  // written to its temporary, never put in place
+  CHECK(*read_file(dat) == "old dat\n");
+  CHECK(files_in(dir) == 2);
+
+  REQUIRE(write_files_atomically(files).is_ok());
+  CHECK(*read_file(src) == "new src\n");
+  CHECK(*read_file(dat) == "new dat\n");
+  CHECK(files_in(dir) == 2);
 }

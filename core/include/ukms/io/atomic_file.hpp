@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <span>
 #include <string_view>
 
 #include "ukms/base/expected.hpp"
@@ -14,10 +15,23 @@ namespace ukms {
 /// file it names is replaced and the link stays.
 Status write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
-/// Test hook: makes the next write_file_atomically fail at a stage ("write",
-/// "rename"), to prove a failed save leaves the original intact.
+/// One file of a set for write_files_atomically.
+struct FileToWrite {
+  std::filesystem::path path;
+  std::string_view content;
+};
+
+/// Writes several files as one step: each goes to its temporary first, and only
+/// when all are written and flushed are they renamed into place. A failure while
+/// writing leaves every file as it was (a new KUKA .src never stands beside the
+/// previous export's .dat); the renames come last and rarely fail.
+Status write_files_atomically(std::span<const FileToWrite> files);
+
+/// Test hook: makes a coming write fail at a stage ("write", "rename"), to prove
+/// a failed save leaves the originals intact. `files_before` files are written
+/// normally first (the fault then hits a later file of a set).
 enum class AtomicWriteFault { none, write, rename };
-void inject_atomic_write_fault(AtomicWriteFault fault);
+void inject_atomic_write_fault(AtomicWriteFault fault, int files_before = 0);
 
 /// The whole file, or an error naming the path.
 Expected<std::string> read_file(const std::filesystem::path& path);
