@@ -11,7 +11,7 @@ Pose CellRobot::world_T_base() const { return cell.scene.world_T_node(node) * ch
 
 int load_cell(Context& ctx, WorkCell& out) {
   if (ctx.args.positional.empty()) {
-    *ctx.err << ctx.program << ": missing CELL (a work-cell or robot YAML file)\n";
+    *ctx.err << ctx.program << ": missing CELL (a work-cell or robot YAML file, or a legacy .wld)\n";
     return kExitUsage;
   }
   if (ctx.args.positional.size() > 1) {
@@ -20,7 +20,7 @@ int load_cell(Context& ctx, WorkCell& out) {
   }
   if (int rc = ctx.load_plugins(); rc != kExitOk) return rc;
   std::vector<std::string> warnings;
-  auto cell = load_work_cell(ctx.args.positional[0], *ctx.registry, &warnings);
+  auto cell = open_work_cell(ctx.args.positional[0], *ctx.registry, &warnings);
   for (const std::string& w : warnings) *ctx.err << ctx.program << ": warning: " << w << "\n";
   if (!cell) {
     *ctx.err << ctx.program << ": " << cell.error().message << "\n";

@@ -61,7 +61,7 @@ int run_export(Context& ctx) {
   if (auto t = ctx.args.value("--timestamp")) options.timestamp = *t;
 
   std::vector<std::string> warnings;
-  auto cell = load_work_cell(ctx.args.positional[0], *ctx.registry, &warnings);
+  auto cell = open_work_cell(ctx.args.positional[0], *ctx.registry, &warnings);
   for (const std::string& w : warnings) *ctx.err << ctx.program << ": warning: " << w << "\n";
   if (!cell) {
     *ctx.err << ctx.program << ": " << cell.error().message << "\n";

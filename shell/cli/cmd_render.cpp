@@ -75,7 +75,7 @@ int run_render(Context& ctx) {
 
   if (int rc = ctx.load_plugins(); rc != kExitOk) return rc;
   std::vector<std::string> warnings;
-  auto cell = load_work_cell(ctx.args.positional[0], *ctx.registry, &warnings);
+  auto cell = open_work_cell(ctx.args.positional[0], *ctx.registry, &warnings);
   for (const auto& w : warnings) *ctx.err << ctx.program << ": warning: " << w << "\n";
   if (!cell) {
     *ctx.err << ctx.program << ": " << cell.error().message << "\n";

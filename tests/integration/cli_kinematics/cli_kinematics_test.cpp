@@ -212,3 +212,25 @@ TEST_CASE("two robots: --robot picks one, world poses differ by the robot's plac
   REQUIRE(ik.code == 0);
   CHECK(ik.parsed()["solutions"].size() == 8);
 }
+
+TEST_CASE("a legacy .wld is a CELL too: ik, fk and path read it as convert would") {
+  const std::string wld = std::string(UKMS_SOURCE_DIR) + "/examples/legacy/case_study_1.wld";
+  const std::string yaml = std::string(UKMS_SOURCE_DIR) + "/examples/legacy/case_study_1.yaml";
+  for (const std::string& command : {std::string("ik %s --pose 1399.5 -650.25 875.5 -135 0 90 --json"),
+                                     std::string("fk %s --joints 10 20 30 40 50 60 --json"),
+                                     std::string("path %s --json")}) {
+    CAPTURE(command);
+    auto with = [&](const std::string& cell) {
+      std::string c = command;
+      return run_ukms(c.replace(c.find("%s"), 2, cell));
+    };
+    const Run from_wld = with(wld), from_yaml = with(yaml);
+    CAPTURE(from_wld.err);
+    REQUIRE(from_wld.code == 0);
+    REQUIRE(from_yaml.code == 0);
+    json a = from_wld.parsed(), b = from_yaml.parsed();
+    a.erase("cell");  // the file's name, where the command reports it
+    b.erase("cell");
+    CHECK(a == b);
+  }
+}
