@@ -1,8 +1,10 @@
 // ukms render CELL -o FILE.png [--view iso|front|side|top] [--size WxH] [--joints J1..Jn]
-// [--robot NAME] [--projection perspective|orthographic] [--link-frames] [--no-grid]:
-// a headless picture of the cell (OSMesa, no display needed). Joints in deg (mm for
+// [--robot NAME] [--projection perspective|orthographic] [--[no-]link-frames] [--[no-]grid]:
+// a headless picture of the cell (OSMesa, no display needed), in the cell's saved
+// view unless the options say otherwise. Joints in deg (mm for
 // prismatic joints) move the robot before the picture is taken; the file is not changed.
 #include <charconv>
+#include <optional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -47,13 +49,13 @@ int run_render(Context& ctx) {
   return kExitUsage;
 #else
   render::PictureRequest request;
+  std::optional<render::StandardView> view_option;
   if (auto v = ctx.args.value("--view")) {
-    auto view = render::parse_standard_view(*v);
-    if (!view) {
+    view_option = render::parse_standard_view(*v);
+    if (!view_option) {
       *ctx.err << ctx.program << ": --view: '" << *v << "' is not one of iso, front, side, top\n";
       return kExitUsage;
     }
-    request.view = *view;
   }
   if (auto s = ctx.args.value("--size")) {
     auto size = parse_size(*s);
@@ -63,15 +65,20 @@ int run_render(Context& ctx) {
     }
     std::tie(request.width, request.height) = *size;
   }
-  if (auto p = ctx.args.value("--projection")) {
-    if (*p != "perspective" && *p != "orthographic") {
-      *ctx.err << ctx.program << ": --projection: '" << *p << "' is not perspective or orthographic\n";
+  const auto projection = ctx.args.value("--projection");
+  if (projection && *projection != "perspective" && *projection != "orthographic") {
+    *ctx.err << ctx.program << ": --projection: '" << *projection << "' is not perspective or orthographic\n";
+    return kExitUsage;
+  }
+  if (ctx.args.value("--robot") && !ctx.args.values("--joints")) {
+    *ctx.err << ctx.program << ": --robot chooses whose --joints to set; give --joints too\n";
+    return kExitUsage;
+  }
+  for (const auto& [on, off] : {std::pair{"--grid", "--no-grid"}, std::pair{"--link-frames", "--no-link-frames"}})
+    if (ctx.args.flag(on) && ctx.args.flag(off)) {
+      *ctx.err << ctx.program << ": " << on << " and " << off << " contradict each other\n";
       return kExitUsage;
     }
-    request.perspective = *p == "perspective";
-  }
-  request.grid = !ctx.args.flag("--no-grid");
-  request.link_frames = ctx.args.flag("--link-frames");
 
   if (int rc = ctx.load_plugins(); rc != kExitOk) return rc;
   std::vector<std::string> warnings;
@@ -81,6 +88,15 @@ int run_render(Context& ctx) {
     *ctx.err << ctx.program << ": " << cell.error().message << "\n";
     return kExitInput;
   }
+
+  // The cell's own view (its `view:` settings, as the shell shows it) unless the
+  // command line says otherwise.
+  const ViewSettings& saved = cell->view;
+  request.view = view_option.value_or(render::parse_standard_view(saved.view).value_or(request.view));
+  request.perspective = projection ? *projection == "perspective" : saved.perspective;
+  request.grid = ctx.args.flag("--grid") || (saved.show_grid && !ctx.args.flag("--no-grid"));
+  request.link_frames =
+      ctx.args.flag("--link-frames") || (saved.show_link_frames && !ctx.args.flag("--no-link-frames"));
 
   if (const auto* joint_text = ctx.args.values("--joints")) {
     auto robot_node = cell->robot_node(ctx.args.value("--robot").value_or(""));

@@ -21,10 +21,11 @@ std::span<const Command> commands() {
        "ukms convert IN -o OUT|- [--json]", {{"-o", 1, false}}, &run_convert},
       {"render", "headless picture of a work cell (OSMesa): standard views, joints, size",
        "ukms render CELL -o FILE.png [--view iso|front|side|top] [--size WxH] [--joints J1..Jn]\n"
-       "       [--robot NAME] [--projection perspective|orthographic] [--link-frames] [--no-grid]",
+       "       [--robot NAME] [--projection perspective|orthographic] [--[no-]link-frames] [--[no-]grid] [--json]\n"
+       "       (view, projection, grid and link frames default to the cell's saved view)",
        {{"-o", 1, false}, {"--view", 1, false}, {"--size", 1, false}, {"--joints", -1, false},
         {"--robot", 1, false}, {"--projection", 1, false}, {"--link-frames", 0, false},
-        {"--no-grid", 0, false}},
+        {"--no-link-frames", 0, false}, {"--grid", 0, false}, {"--no-grid", 0, false}},
        &run_render},
       {"path", "solve and simulate a path: chosen solution per target, findings, cycle time",
        "ukms path CELL [--path NAME] [--json] [--trajectory DT]", {{"--path", 1, false}, {"--trajectory", 1, false}},

@@ -244,3 +244,24 @@ TEST_CASE("bad arguments and files give clear errors and exit codes") {
   CHECK(last_log().find("6 joints") != std::string::npos);
   CHECK_FALSE(fs::exists(png));
 }
+
+TEST_CASE("render uses the cell's saved view unless the options say otherwise") {
+  auto picture = [&](const std::string& name, const std::string& cell_text, const std::string& options) {
+    const fs::path cell = out_dir() / (name + ".yaml"), png = out_dir() / (name + ".png");
+    write_text(cell, cell_text);
+    REQUIRE_MESSAGE(run("render " + cell.string() + " -o " + png.string() + " --size 240x180 " + options) == 0,
+                    last_log());
+    std::ifstream in(png, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string top_flat = std::string(kAxesCell) +
+      "view: {camera: top, perspective: false, show_grid: false, show_link_frames: false}\n";
+  const std::string saved = picture("saved_view", top_flat, "");
+  CHECK(saved == picture("asked_view", kAxesCell, "--view top --projection orthographic --no-grid"));
+  CHECK(saved != picture("default_view", kAxesCell, ""));
+  // Options win over the saved view, both ways.
+  CHECK(picture("saved_overridden", top_flat, "--view iso --projection perspective --grid") ==
+        picture("default_view2", kAxesCell, ""));
+  CHECK(run("render " + (out_dir() / "saved_view.yaml").string() + " -o x.png --grid --no-grid") == 1);
+  CHECK(run("render " + (out_dir() / "saved_view.yaml").string() + " -o x.png --robot r") == 1);
+}
