@@ -26,6 +26,7 @@ nlohmann::json config_json(const Configuration& c) {
 
 nlohmann::json to_json(const PathProblem& problem, const PathSolution& s, double step) {
   nlohmann::json targets = nlohmann::json::array();
+  bool stopped = false;  // the robot stops at the first move that cannot run: no arrival after it
   for (std::size_t i = 0; i < s.targets.size(); ++i) {
     const TargetSolution& t = s.targets[i];
     nlohmann::json j{{"move", i + 1},
@@ -72,12 +73,18 @@ nlohmann::json to_json(const PathProblem& problem, const PathSolution& s, double
   return out;
 }
 
+// -0.0004 prints as "-0.000"; a table of joints reads better with 0.000.
+double without_negative_zero(double v) {
+  return std::abs(v) < 0.0005 ? 0.0 : v;
+}
+
 void print_text(std::ostream& out, const PathProblem& problem, const PathSolution& s) {
   out << "path '" << s.path_name << "'  robot '" << s.robot_name << "'  solver " << s.solver_id << "\n";
   char line[512];
   std::snprintf(line, sizeof line, "%3s  %-16s %-8s %-20s %-9s %-8s %9s  %s\n", "#", "target", "move", "rule",
                 "A  E  W", "reach", "arrive s", "joints (deg|mm)");
   out << line;
+  bool stopped = false;  // the robot stops at the first move that cannot run: no arrival after it
   for (std::size_t i = 0; i < s.targets.size(); ++i) {
     const TargetSolution& t = s.targets[i];
     const std::string config = indicator(t.configuration.arm) + " " + indicator(t.configuration.elbow) + " " +
@@ -86,11 +93,12 @@ void print_text(std::ostream& out, const PathProblem& problem, const PathSolutio
     std::string joints;
     for (double v : display_joints(problem.chain, t.joints)) {
       char buf[32];
-      std::snprintf(buf, sizeof buf, "%9.3f", v);
+      std::snprintf(buf, sizeof buf, "%9.3f", without_negative_zero(v));
       joints += buf;
     }
+    stopped = stopped || !t.reached;
     char arrive[32];
-    if (t.reached && t.end_time_s >= t.start_time_s && (i == 0 || s.targets[i - 1].reached || t.end_time_s > 0))
+    if (!stopped && t.end_time_s >= t.start_time_s)
       std::snprintf(arrive, sizeof arrive, "%9.3f", t.end_time_s);
     else
       std::snprintf(arrive, sizeof arrive, "%9s", "-");

@@ -113,3 +113,21 @@ TEST_CASE("ukms path: usage and input errors") {
   CHECK(run_ukms("/nonexistent/cell.yaml").code == 2);
   CHECK(run_ukms(kCell + " --path nope").code == 2);
 }
+
+TEST_CASE("ukms path: after the move where the robot stops no target shows an arrival; no -0.000") {
+  const Run r = run_ukms(UKMS_SOURCE_DIR "/examples/case_study_2.yaml");
+  REQUIRE(r.code == 3);  // move 2 crosses the wrist singularity
+  CHECK(r.out.find("-0.000") == std::string::npos);
+  std::istringstream lines(r.out);
+  std::string line;
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    for (const char* later : {"  3  T3 ", "  4  T4 "})
+      if (line.rfind(later, 0) == 0) {
+        ++rows;
+        CAPTURE(line);
+        CHECK(line.find("  -  ") != std::string::npos);  // the arrival column
+      }
+  }
+  CHECK(rows == 2);
+}
