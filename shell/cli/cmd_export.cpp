@@ -28,7 +28,14 @@ int run_export(Context& ctx) {
   if (int rc = ctx.load_plugins(); rc != kExitOk) return rc;
   const auto format = ctx.args.value("--format");
   if (ctx.args.has("--format") && !format) {  // a bare --format: what can be exported
-    list_formats(ctx, *ctx.out);
+    if (ctx.json) {
+      nlohmann::json formats = nlohmann::json::array();
+      for (const Exporter* e : ctx.registry->exporters())
+        formats.push_back({{"id", std::string(e->id())}, {"label", std::string(e->label())}});
+      *ctx.out << nlohmann::json{{"formats", formats}}.dump(2) << "\n";
+    } else {
+      list_formats(ctx, *ctx.out);
+    }
     return kExitOk;
   }
   const Exporter* exporter = format ? ctx.registry->exporter(*format) : nullptr;

@@ -3,12 +3,15 @@
 // format list and the errors.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
 
 #include "ukms/io/atomic_file.hpp"
 #include "ukms_lint/lint.hpp"
@@ -107,6 +110,12 @@ TEST_CASE("ukms export: an unknown format lists the formats, bad input exits non
     for (const char* format : kFormats) CHECK(bare.output.find(std::string("  ") + format) != std::string::npos);
   }
   CHECK_FALSE(fs::exists(scratch("bare")));
+  const Run listed = run(cell("case_study_1.yaml") + " --format --json");  // stdout is one JSON document
+  REQUIRE(listed.code == 0);
+  const auto formats = nlohmann::json::parse(listed.output).at("formats");
+  REQUIRE(formats.size() == std::size(kFormats));
+  for (const char* format : kFormats)
+    CHECK(std::any_of(formats.begin(), formats.end(), [&](const auto& f) { return f.at("id") == format; }));
   const Run missing = run("/nonexistent/cell.yaml --format fanuc-ls -o " + scratch("missing").string());
   CHECK(missing.code == 2);
   const Run bad_path = run(cell("case_study_1.yaml") + " --format fanuc-ls --path nope -o " + scratch("bad").string());
