@@ -54,7 +54,7 @@ int convention_option(Context& ctx, Convention& out, Convention fallback) {
   std::string known;
   for (Convention c : all_conventions()) known += (known.empty() ? "" : ", ") + std::string(to_string(c));
   *ctx.err << ctx.program << ": --convention: unknown convention '" << *id << "' (known: " << known << ")\n";
-  return kExitInput;
+  return kExitUsage;
 }
 
 int pose_option(Context& ctx, std::string_view option, Convention c, Pose& out) {
@@ -66,12 +66,12 @@ int pose_option(Context& ctx, std::string_view option, Convention c, Pose& out) 
   auto values = parse_numbers(option, *text);
   if (!values) {
     *ctx.err << ctx.program << ": " << values.error().message << "\n";
-    return kExitInput;
+    return kExitUsage;
   }
   auto pose = pose_from_values(c, *values);
   if (!pose) {
     *ctx.err << ctx.program << ": " << option << " (" << to_string(c) << "): " << pose.error().message << "\n";
-    return kExitInput;
+    return kExitUsage;
   }
   out = *pose;
   return kExitOk;
@@ -86,9 +86,9 @@ int joints_option(Context& ctx, std::string_view option, const Chain& chain, boo
   auto values = parse_numbers(option, *text);
   if (!values) {
     *ctx.err << ctx.program << ": " << values.error().message << "\n";
-    return kExitInput;
+    return kExitUsage;
   }
-  if (static_cast<int>(values->size()) != chain.dof()) {
+  if (static_cast<int>(values->size()) != chain.dof()) {  // fits the command line, not the cell: input
     *ctx.err << ctx.program << ": " << option << ": the robot has " << chain.dof() << " joints, got "
              << values->size() << " values\n";
     return kExitInput;

@@ -110,10 +110,10 @@ int run_render(Context& ctx) {
       *ctx.err << ctx.program << ": " << values.error().message << "\n";
       return kExitUsage;
     }
-    if (static_cast<int>(values->size()) != robot->dof()) {
+    if (static_cast<int>(values->size()) != robot->dof()) {  // fits the command line, not the cell: input
       *ctx.err << ctx.program << ": --joints: robot '" << cell->scene.name(*robot_node) << "' has "
                << robot->dof() << " joints, " << values->size() << " values given\n";
-      return kExitUsage;
+      return kExitInput;
     }
     JointVector q(robot->dof());
     for (int i = 0; i < robot->dof(); ++i) {
@@ -122,7 +122,7 @@ int run_render(Context& ctx) {
     }
     if (Status s = robot->set_joints(q); !s) {
       *ctx.err << ctx.program << ": --joints: " << s.message() << "\n";
-      return kExitUsage;
+      return kExitInput;
     }
   }
 

@@ -168,12 +168,13 @@ TEST_CASE("exit codes and messages") {
   };
   const Case cases[] = {
       {"unreachable", "ik " + kCaseOne + " --pose 3000 0 1100 0 0 0", 3, "out of reach"},
-      {"too few pose values", "ik " + kCaseOne + " --pose 1 2 3", 2, "--pose (thesis): a thesis pose has 6 values, got 3"},
-      {"not a number", "ik " + kCaseOne + " --pose 1 2 x 4 5 6", 2, "'x' is not a finite number"},
-      {"unknown convention", "ik " + kCaseOne + " --pose 1 2 3 4 5 6 --convention euler", 2,
+      {"too few pose values", "ik " + kCaseOne + " --pose 1 2 3", 1, "--pose (thesis): a thesis pose has 6 values, got 3"},
+      {"not a number", "ik " + kCaseOne + " --pose 1 2 x 4 5 6", 1, "'x' is not a finite number"},
+      {"unknown convention", "ik " + kCaseOne + " --pose 1 2 3 4 5 6 --convention euler", 1,
        "--convention: unknown convention 'euler'"},
       {"wrong joint count", "fk " + kCaseOne + " --joints 0 90 0", 2, "--joints: the robot has 6 joints, got 3 values"},
       {"seed size", "ik " + kCaseOne + " --pose 1688 0 2075 0 90 0 --seed 1 2", 2, "--seed: the robot has 6 joints"},
+      {"joint not a number", "fk " + kCaseOne + " --joints 0 90 0 0 0 nan", 1, "'nan' is not a finite number"},
       {"missing joints", "fk " + kCaseOne, 1, "missing --joints"},
       {"missing cell", "fk --joints 0 0 0 0 0 0", 1, "missing CELL"},
       {"unknown option", "ik " + kCaseOne + " --pose 1 2 3 4 5 6 --frobnicate", 1, "unknown option '--frobnicate'"},

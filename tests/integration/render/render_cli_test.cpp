@@ -240,8 +240,9 @@ TEST_CASE("bad arguments and files give clear errors and exit codes") {
   CHECK(last_log().find("-o") != std::string::npos);
   CHECK(run("render " + (out_dir() / "missing.yaml").string() + " -o " + png.string()) == 2);
   CHECK(last_log().find("missing.yaml") != std::string::npos);
-  CHECK(run("render " + cell.string() + " -o " + png.string() + " --joints 1 2 3") == 1);
+  CHECK(run("render " + cell.string() + " -o " + png.string() + " --joints 1 2 3") == 2);  // not this robot's count
   CHECK(last_log().find("6 joints") != std::string::npos);
+  CHECK(run("render " + cell.string() + " -o " + png.string() + " --joints 1 2 x") == 1);
   CHECK_FALSE(fs::exists(png));
 }
 
