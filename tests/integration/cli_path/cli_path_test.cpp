@@ -114,7 +114,7 @@ TEST_CASE("ukms path: usage and input errors") {
   CHECK(run_ukms(kCell + " --path nope").code == 2);
 }
 
-TEST_CASE("ukms path: after the move where the robot stops no target shows an arrival; no -0.000") {
+TEST_CASE("ukms path: after the move where the robot stops no target shows an arrival, and no -0.000") {
   const Run r = run_ukms(UKMS_SOURCE_DIR "/examples/case_study_2.yaml");
   REQUIRE(r.code == 3);  // move 2 crosses the wrist singularity
   CHECK(r.out.find("-0.000") == std::string::npos);
