@@ -53,15 +53,6 @@ void sync_folder(const std::filesystem::path& dir) {
   ::close(fd);
 }
 
-}  // namespace
-
-void inject_atomic_write_fault(AtomicWriteFault fault, int files_before) {
-  g_files_before_fault = files_before;
-  g_fault = fault;
-}
-
-namespace {
-
 // The fault injected for the next file, if its turn has come.
 AtomicWriteFault next_fault() {
   if (g_files_before_fault > 0) {
@@ -125,6 +116,11 @@ Status put_in_place(const Staged& s) {
 }
 
 }  // namespace
+
+void inject_atomic_write_fault(AtomicWriteFault fault, int files_before) {
+  g_files_before_fault = files_before;
+  g_fault = fault;
+}
 
 Status write_files_atomically(std::span<const FileToWrite> files) {
   std::vector<Staged> staged;
