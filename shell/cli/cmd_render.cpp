@@ -4,8 +4,8 @@
 // view unless the options say otherwise. Joints in deg (mm for
 // prismatic joints) move the robot before the picture is taken; the file is not changed.
 #include <charconv>
-#include <optional>
 #include <iostream>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
