@@ -2,6 +2,8 @@
 // the tool pose for the given joints, in the robot base frame (DH frame 0) and in the
 // world, as x y z + angles in a convention (DESIGN.md section 5). Joints in deg (mm
 // for prismatic joints); --controller reads them as controller values (joint map).
+#include <cmath>
+#include <cstdio>
 #include <ostream>
 
 #include "cli_cell.hpp"
@@ -15,6 +17,19 @@ namespace {
 std::string values_text(const std::vector<double>& v) {
   std::string s;
   for (double x : v) s += (s.empty() ? "" : " ") + fixed3(x);
+  return s;
+}
+
+// Three decimals give 1 um and 0.001 deg; metres, radians and quaternion
+// components need six for about the same.
+std::string pose_text(Convention c, const std::vector<double>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const bool fine = c == Convention::ur_rotvec || (c == Convention::abb_quat && i >= 3);
+    char buf[48];
+    std::snprintf(buf, sizeof buf, fine ? "%.6f" : "%.3f", std::abs(v[i]) < (fine ? 5e-7 : 5e-4) ? 0.0 : v[i]);
+    s += (s.empty() ? "" : " ") + std::string(buf);
+  }
   return s;
 }
 
@@ -58,8 +73,9 @@ int run_fk(Context& ctx) {
     *ctx.out << "robot " << target.name << "\n"
              << "joints (" << (controller ? "controller, " : "") << "deg/mm): "
              << values_text(display_joints(chain, q, controller)) << "\n"
-             << "base  (" << to_string(convention) << ": " << names_text(convention) << "): " << values_text(pose) << "\n"
-             << "world (" << to_string(convention) << "): " << values_text(world_pose) << "\n";
+             << "base  (" << to_string(convention) << ": " << names_text(convention)
+             << "): " << pose_text(convention, pose) << "\n"
+             << "world (" << to_string(convention) << "): " << pose_text(convention, world_pose) << "\n";
     if (has_arm_elbow_wrist(chain)) *ctx.out << "configuration A,E,W: " << to_string(config) << "\n";
   }
   if (outside >= 0)

@@ -27,8 +27,12 @@ const IkSolver* choose_solver(Context& ctx, const CellRobot& target, int& rc) {
     if (const IkSolver* s = ctx.registry->solver(*id)) return s;
     std::string known;
     for (const IkSolver* s : ctx.registry->solvers()) known += (known.empty() ? "" : ", ") + std::string(s->id());
-    *ctx.err << ctx.program << ": " << (asked ? "--solver: " : "the cell pins ") << "solver '" << *id
-             << "' is not loaded (loaded: " << (known.empty() ? "none" : known) << ")\n";
+    if (asked)
+      *ctx.err << ctx.program << ": --solver: solver '" << *id << "' is not loaded";
+    else
+      *ctx.err << ctx.program << ": the cell pins solver '" << *id << "' for robot '" << target.name
+               << "', but no loaded plugin provides it";
+    *ctx.err << " (loaded solvers: " << (known.empty() ? "none" : known) << ")\n";
     rc = asked ? kExitInput : kExitPlugin;
     return nullptr;
   }

@@ -235,3 +235,17 @@ TEST_CASE("a legacy .wld is a CELL too: ik, fk and path read it as convert would
     CHECK(a == b);
   }
 }
+
+TEST_CASE("fk text: metres, radians and quaternions with six decimals, mm and deg with three") {
+  const std::string ur5 = std::string(UKMS_SOURCE_DIR) + "/examples/ur5_cell.yaml";
+  const Run rotvec = run_ukms("fk " + ur5 + " --joints 10 -80 70 -20 -90 0 --convention ur-rotvec");
+  REQUIRE(rotvec.code == 0);
+  const Run json_rotvec = run_ukms("fk " + ur5 + " --joints 10 -80 70 -20 -90 0 --convention ur-rotvec --json");
+  char x[32];
+  std::snprintf(x, sizeof x, "%.6f", json_rotvec.parsed()["pose"][0].get<double>());
+  CHECK(rotvec.out.find(std::string("): ") + x + " ") != std::string::npos);  // x in metres to the micrometre
+
+  const Run quat = run_ukms("fk " + kCaseOne + " --joints 10 20 30 40 50 60 --convention abb-quat");
+  REQUIRE(quat.code == 0);
+  CHECK(quat.out.find("298.475 152.629 2225.632 0.298612 0.304220 0.652402 0.626620") != std::string::npos);
+}
