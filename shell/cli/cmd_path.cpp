@@ -26,7 +26,6 @@ nlohmann::json config_json(const Configuration& c) {
 
 nlohmann::json to_json(const PathProblem& problem, const PathSolution& s, double step) {
   nlohmann::json targets = nlohmann::json::array();
-  bool stopped = false;  // the robot stops at the first move that cannot run: no arrival after it
   for (std::size_t i = 0; i < s.targets.size(); ++i) {
     const TargetSolution& t = s.targets[i];
     nlohmann::json j{{"move", i + 1},
