@@ -156,18 +156,18 @@ TEST_CASE("an entry whose last line would run into the next line is kept as data
 // gave different text.
 TEST_CASE("kept lines that end in carriage returns save the same every time") {
   for (const std::string ending : {"\r\n", "\r\r\n", "\r\r\r\r\n"}) {
-    for (const std::string last : {ending, std::string("\r\r\r")}) {  // the file's end: no '\n'
-    CAPTURE(ending.size());
-    CAPTURE(last.size());
-    const std::string yaml = "ukms: 1\nobjects:\n  - type: vendor.arm   # kept" + ending +
-                             "    name: arm" + ending + "    reach: 1200   # mm" + last;
-    WorkCell cell = parse_ok(yaml);
-    const std::string first = work_cell_to_yaml(cell);
-    std::string without_cr = first;
-    std::erase(without_cr, '\r');  // the entry's inner line ends are kept as they were
-    CHECK(without_cr.find("  - type: vendor.arm   # kept\n    name: arm\n    reach: 1200   # mm\n") !=
-          std::string::npos);
-    CHECK(work_cell_to_yaml(parse_ok(first)) == first);
+    for (const std::string& last : {ending, std::string("\r\r\r")}) {  // the file's end: no '\n'
+      CAPTURE(ending.size());
+      CAPTURE(last.size());
+      const std::string yaml = "ukms: 1\nobjects:\n  - type: vendor.arm   # kept" + ending + "    name: arm" + ending +
+                               "    reach: 1200   # mm" + last;
+      WorkCell cell = parse_ok(yaml);
+      const std::string first = work_cell_to_yaml(cell);
+      std::string without_cr = first;
+      std::erase(without_cr, '\r');  // the entry's inner line ends are kept as they were
+      CHECK(without_cr.find("  - type: vendor.arm   # kept\n    name: arm\n    reach: 1200   # mm\n") !=
+            std::string::npos);
+      CHECK(work_cell_to_yaml(parse_ok(first)) == first);
     }
   }
 }
