@@ -1,5 +1,6 @@
 #include "cli_cell.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <ostream>
 
@@ -109,12 +110,14 @@ std::vector<double> display_joints(const Chain& chain, const JointVector& q, boo
   return out;
 }
 
-std::string fixed3(double v) {
-  if (std::abs(v) < 5e-4) v = 0.0;  // no "-0.000"
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
+std::string fixed(double v, int decimals) {
+  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0.000"
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   return buf;
 }
+
+std::string fixed3(double v) { return fixed(v, 3); }
 
 nlohmann::json matrix_json(const Pose& p) {
   nlohmann::json rows = nlohmann::json::array();

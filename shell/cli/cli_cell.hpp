@@ -54,6 +54,9 @@ std::vector<double> display_joints(const Chain& chain, const JointVector& q, boo
 
 /// "12.345" with three decimals, the way pendants show numbers.
 std::string fixed3(double v);
+
+/// `v` with `decimals` decimals, never a negative zero ("-0.000").
+std::string fixed(double v, int decimals);
 /// 4x4 row-major nested arrays.
 nlohmann::json matrix_json(const Pose& p);
 

@@ -2,8 +2,6 @@
 // the tool pose for the given joints, in the robot base frame (DH frame 0) and in the
 // world, as x y z + angles in a convention (DESIGN.md section 5). Joints in deg (mm
 // for prismatic joints); --controller reads them as controller values (joint map).
-#include <cmath>
-#include <cstdio>
 #include <ostream>
 
 #include "cli_cell.hpp"
@@ -26,9 +24,7 @@ std::string pose_text(Convention c, const std::vector<double>& v) {
   std::string s;
   for (std::size_t i = 0; i < v.size(); ++i) {
     const bool fine = c == Convention::ur_rotvec || (c == Convention::abb_quat && i >= 3);
-    char buf[48];
-    std::snprintf(buf, sizeof buf, fine ? "%.6f" : "%.3f", std::abs(v[i]) < (fine ? 5e-7 : 5e-4) ? 0.0 : v[i]);
-    s += (s.empty() ? "" : " ") + std::string(buf);
+    s += (s.empty() ? "" : " ") + fixed(v[i], fine ? 6 : 3);
   }
   return s;
 }

@@ -5,7 +5,6 @@
 // trajectory sampled every DT seconds (JSON only). Joints in deg (mm for prismatic
 // joints). Exit 3 when a path cannot run as programmed (an error finding: a target
 // or a stretch of a move unreachable, a singularity crossed, a joint limit, a pin).
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -72,11 +71,6 @@ nlohmann::json to_json(const PathProblem& problem, const PathSolution& s, double
   return out;
 }
 
-// -0.0004 prints as "-0.000"; a table of joints reads better with 0.000.
-double without_negative_zero(double v) {
-  return std::abs(v) < 0.0005 ? 0.0 : v;
-}
-
 void print_text(std::ostream& out, const PathProblem& problem, const PathSolution& s) {
   out << "path '" << s.path_name << "'  robot '" << s.robot_name << "'  solver " << s.solver_id << "\n";
   char line[512];
@@ -92,7 +86,7 @@ void print_text(std::ostream& out, const PathProblem& problem, const PathSolutio
     std::string joints;
     for (double v : display_joints(problem.chain, t.joints)) {
       char buf[32];
-      std::snprintf(buf, sizeof buf, "%9.3f", without_negative_zero(v));
+      std::snprintf(buf, sizeof buf, "%9s", fixed3(v).c_str());
       joints += buf;
     }
     stopped = stopped || !t.reached;
