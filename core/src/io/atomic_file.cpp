@@ -33,6 +33,10 @@ std::filesystem::path through_links(std::filesystem::path path) {
   return path;
 }
 
+std::filesystem::path folder_of(const std::filesystem::path& file) {
+  return file.has_parent_path() ? file.parent_path() : ".";
+}
+
 // A new file in `dir` that no other writer uses.
 int open_temporary(const std::filesystem::path& dir, const std::string& stem, std::filesystem::path& tmp) {
   std::random_device rd;
@@ -71,8 +75,7 @@ struct Staged {
 
 Expected<Staged> stage(const std::filesystem::path& path, std::string_view content, AtomicWriteFault fault) {
   Staged staged{path, through_links(path), {}, fault};
-  const std::filesystem::path dir = staged.target.has_parent_path() ? staged.target.parent_path() : ".";
-  const int fd = open_temporary(dir, staged.target.filename().string(), staged.tmp);
+  const int fd = open_temporary(folder_of(staged.target), staged.target.filename().string(), staged.tmp);
   if (fd < 0) return Error{"cannot write '" + path.string() + "': " + errno_text()};
   auto fail = [&](const std::string& why) {
     ::close(fd);
@@ -111,7 +114,7 @@ Status put_in_place(const Staged& s) {
     ::unlink(s.tmp.c_str());
     return Error{"cannot replace '" + s.shown.string() + "': " + why};
   }
-  sync_folder(s.target.has_parent_path() ? s.target.parent_path() : ".");
+  sync_folder(folder_of(s.target));
   return Status::ok();
 }
 
