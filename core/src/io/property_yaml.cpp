@@ -1,6 +1,7 @@
 #include "property_yaml.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 #include "yaml_text.hpp"
@@ -13,7 +14,7 @@ constexpr double kMaxMagnitude = 1e15;
 
 std::string describe(const YAML::Node& n) {
   if (n.IsScalar()) return "'" + n.Scalar() + "'";
-  if (n.IsSequence()) return "a list";
+  if (n.IsSequence()) return "a list of " + std::to_string(n.size());
   if (n.IsMap()) return "a map";
   return "nothing";
 }
@@ -24,8 +25,17 @@ bool fail(ValueProblem& p, const YAML::Node& n, std::string message) {
   return false;
 }
 
+// A number beyond a double's range (1e400, 1e-400) is out of range, not "no number".
+bool beyond_double(const std::string& text) {
+  double v = 0.0;
+  const std::size_t skip = !text.empty() && text.front() == '+' ? 1 : 0;
+  return std::from_chars(text.data() + skip, text.data() + text.size(), v).ec == std::errc::result_out_of_range;
+}
+
 bool read_number(const YAML::Node& n, double& out, ValueProblem& p, const std::string& unit) {
   std::optional<double> v = n.IsScalar() ? parse_number(n.Scalar()) : std::nullopt;
+  if (!v && n.IsScalar() && beyond_double(n.Scalar()))
+    return fail(p, n, "the number " + n.Scalar() + " is out of range for a double");
   if (!v)
     return fail(p, n, "expected a number" + (unit.empty() ? "" : " (" + unit + ")") + ", got " +
                           describe(n));
