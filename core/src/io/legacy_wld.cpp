@@ -172,6 +172,8 @@ class WldImporter {
     std::string word;
     while (in >> word) {
       const auto d = io_detail::parse_number(word);
+      if (!d && io_detail::beyond_double(word))
+        throw WldError{at(f) + b.type + ", field '" + f.key + "': the number " + word + " is out of range for a double"};
       if (!d) throw WldError{at(f) + b.type + ", field '" + f.key + "': '" + word + "' is not a number"};
       if (std::abs(*d) > 1e15)  // the limit of the YAML reader: a converted cell must load
         throw WldError{at(f) + b.type + ", field '" + f.key + "': " + word + " is out of range (magnitude above 1e15)"};
@@ -181,7 +183,7 @@ class WldImporter {
       throw WldError{at(f) + b.type + ", field '" + f.key + "': expected " +
                      (min_count == max_count ? std::to_string(min_count)
                                              : std::to_string(min_count) + " to " + std::to_string(max_count)) +
-                     " numbers, got " + std::to_string(v.size())};
+                     (max_count == 1 ? " number" : " numbers") + ", got " + std::to_string(v.size())};
     return v;
   }
 

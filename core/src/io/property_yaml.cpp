@@ -1,7 +1,6 @@
 #include "property_yaml.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 #include "yaml_text.hpp"
@@ -23,13 +22,6 @@ bool fail(ValueProblem& p, const YAML::Node& n, std::string message) {
   p.message = std::move(message);
   p.mark = n.Mark();
   return false;
-}
-
-// A number beyond a double's range (1e400, 1e-400) is out of range, not "no number".
-bool beyond_double(const std::string& text) {
-  double v = 0.0;
-  const std::size_t skip = !text.empty() && text.front() == '+' ? 1 : 0;
-  return std::from_chars(text.data() + skip, text.data() + text.size(), v).ec == std::errc::result_out_of_range;
 }
 
 bool read_number(const YAML::Node& n, double& out, ValueProblem& p, const std::string& unit) {

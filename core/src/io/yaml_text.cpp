@@ -157,6 +157,13 @@ std::optional<double> parse_number(std::string_view text) {
   return v;
 }
 
+bool beyond_double(std::string_view text) {
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  double v = 0.0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  return r.ec == std::errc::result_out_of_range && r.ptr == text.data() + text.size();
+}
+
 std::optional<long long> parse_integer(std::string_view text) {
   if (!text.empty() && text.front() == '+') text.remove_prefix(1);
   if (text.empty()) return std::nullopt;

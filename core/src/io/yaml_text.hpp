@@ -28,5 +28,8 @@ std::string to_flow(const YAML::Node& node);
 std::optional<double> parse_number(std::string_view text);
 std::optional<long long> parse_integer(std::string_view text);
 std::optional<bool> parse_bool(std::string_view text);
+/// A number that parse_number refuses only because a double cannot hold it
+/// (1e400, 1e-400): worth "out of range" rather than "not a number".
+bool beyond_double(std::string_view text);
 
 }  // namespace ukms::io_detail

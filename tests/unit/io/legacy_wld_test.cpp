@@ -154,6 +154,8 @@ TEST_CASE("legacy errors name file, line, column and field") {
       {"no brace", "C3dObjectCube\n  Width <100>\n", "cell.wld:2:3: expected '{' after block name 'C3dObjectCube'"},
       {"bad number", "C3dObjectCube {\n  Width <1O0>\n}\n", "cell.wld:2:3: C3dObjectCube, field 'Width': '1O0' is not a number"},
       {"negative size", "C3dObjectCube {\n  Width <-3>\n}\n", "cell.wld:2:3: C3dObjectCube, field 'Width': 'width' = -3 is below"},
+      {"beyond a double", "C3dObjectCube {\n  Width <1e400>\n}\n", "cell.wld:2:3: C3dObjectCube, field 'Width': the number 1e400 is out of range for a double"},
+      {"one number", "C3dObjectCube {\n  Depth <300.5 1>\n}\n", "cell.wld:2:3: C3dObjectCube, field 'Depth': expected 1 number, got 2"},
       {"joint count", "C6RRobot {\n  Joint1 <0 -90 900>\n}\n", "cell.wld:2:3: C6RRobot, field 'Joint1': expected 4 numbers, got 3"},
       {"no target", "C6RRobot {\n  Joint1 <0 -90 900 188>\n}\nC3dTargetPoint {\n  Name <T>\n}\n", "cell.wld:4:1: C3dTargetPoint: field 'Target' is missing"},
       {"stray text", "}\n", "cell.wld:1:1: expected a block name"},
