@@ -12,18 +12,21 @@ namespace {
 
 std::atomic<std::uint64_t> solver_generation{1};
 
-// Shifts revolute joints by whole turns into their limits where an equivalent angle
-// fits, choosing the turn nearest the reference value.
+// Shifts revolute joints by whole turns to the turn nearest the reference value (0
+// without one) that is within the limits. Without a reference that is the angle a
+// pendant shows, 118 deg rather than -242 deg on a +-360 deg joint, whichever turn a
+// numeric search ended on.
 void wrap_into_limits(const Chain& chain, JointVector& q, const JointVector* reference) {
   constexpr double kTurn = 2 * kPi;
   for (int i = 0; i < q.size(); ++i) {
     const DhRow& r = chain.row(i);
     if (r.type != JointType::revolute) continue;
     const bool inside = q[i] >= r.min - 1e-9 && q[i] <= r.max + 1e-9;
-    if (inside && !reference) continue;
+    // Already the turn nearest 0, and inside (ties kept: an analytic +180 deg stays).
+    if (inside && !reference && std::abs(q[i]) <= kPi) continue;
     // Already the turn nearest the reference, and inside: nothing to do (the common case
     // of path tracking, every step; saves three libm calls per joint).
-    if (inside && std::abs(q[i] - (*reference)[i]) < kPi) continue;
+    if (inside && reference && std::abs(q[i] - (*reference)[i]) < kPi) continue;
     // Candidates q + k 2pi inside [min, max]; keep the one nearest the reference (0
     // without one). The distance is convex in k, so the nearest k is the rounded
     // unconstrained one, clamped to the range.

@@ -147,7 +147,23 @@ TEST_CASE("all mode on UR5 (not a GPF robot) labels its solutions too") {
   for (const IkSolution& s : r.solutions) {
     CHECK(reaches(chain, s.joints, target));
     CHECK(s.configuration.thesis_index() >= 0);
+    // Without a seed, each +-360 deg joint on its turn nearest 0, as a pendant shows it,
+    // whichever turn the search ended on.
+    CAPTURE(s.joints.transpose());
+    CHECK(s.joints.cwiseAbs().maxCoeff() <= kPi);
   }
+}
+
+TEST_CASE("with a seed, each joint of a +-360 deg arm comes on the turn nearest the seed") {
+  NumericPlugin p;
+  const Chain chain = ur5();
+  const JointVector truth = joints_deg({200, -80, 60, -30, 40, 250});
+  IkOptions o = reproducible();
+  o.seed = truth;
+  const IkResult r = p.solver->solve(chain, forward_kinematics(chain, truth), o);
+  REQUIRE(r.status == IkStatus::ok);
+  REQUIRE(r.solutions.size() == 1);
+  CHECK((r.solutions[0].joints - truth).cwiseAbs().maxCoeff() < 1e-6);
 }
 
 TEST_CASE("max_solutions ends all mode on a redundant arm") {

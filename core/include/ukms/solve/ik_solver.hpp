@@ -34,8 +34,10 @@ class IkSolver {
   /// Solves for `base_T_tool` (the tool pose in DH frame 0, mm).
   /// The wrapper checks the target (non-finite: invalid_input) and support
   /// (unsupported), catches plugin exceptions, drops any solution with a NaN or the
-  /// wrong size, recomputes every solution's pose error, configuration and limit
-  /// flags, then applies the options (turns, limits filter, seed sort, nearest).
+  /// wrong size, puts each revolute joint on the turn nearest the seed (0 without
+  /// one) within its limits, recomputes every solution's pose error, configuration
+  /// and limit flags, then applies the options (turns, limits filter, seed sort,
+  /// nearest).
   IkResult solve(const Chain& chain, const Pose& base_T_tool, const IkOptions& options = {}) const;
 
  protected:
