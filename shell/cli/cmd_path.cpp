@@ -32,6 +32,8 @@ nlohmann::json to_json(const PathProblem& problem, const PathSolution& s, double
                      {"type", std::string(to_string(t.type))},
                      {"reachable", t.reachable},
                      {"reached", t.reached},
+                     // false from the first move that cannot run: the robot stops there
+                     {"executed", s.segments[i].executed},
                      {"joints", display_joints(problem.chain, t.joints)},
                      {"config", config_json(t.configuration)},
                      {"flags", flag_names(t.flags)},

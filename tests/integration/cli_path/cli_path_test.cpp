@@ -114,7 +114,7 @@ TEST_CASE("ukms path: usage and input errors") {
   CHECK(run_ukms(kCell + " --path nope").code == 2);
 }
 
-TEST_CASE("ukms path: after the move where the robot stops no target shows an arrival, and no -0.000") {
+TEST_CASE("ukms path: after the move where the robot stops no target shows an arrival (text) or is executed (JSON), and no -0.000") {
   const Run r = run_ukms(UKMS_SOURCE_DIR "/examples/case_study_2.yaml");
   REQUIRE(r.code == 3);  // move 2 crosses the wrist singularity
   CHECK(r.out.find("-0.000") == std::string::npos);
@@ -130,4 +130,16 @@ TEST_CASE("ukms path: after the move where the robot stops no target shows an ar
       }
   }
   CHECK(rows == 2);
+
+  // JSON says the same: the robot makes move 1, stops at move 2 and makes no later move.
+  const Run json = run_ukms(UKMS_SOURCE_DIR "/examples/case_study_2.yaml --json");
+  REQUIRE(json.code == 3);
+  const auto targets = nlohmann::json::parse(json.out)["paths"][0]["targets"];
+  REQUIRE(targets.size() == 4);
+  CHECK(targets[0].value("executed", false) == true);
+  CHECK(targets[1]["reached"] == false);
+  for (int later : {1, 2, 3}) {
+    CAPTURE(later);
+    CHECK(targets[later].value("executed", true) == false);
+  }
 }
