@@ -1,11 +1,13 @@
 // ukms ik CELL [--robot NAME] --pose X Y Z A B C [--convention thesis] [--solver ID]
 //   [--seed J1..Jn] [--nearest] [--sort] [--within-limits] [--all-turns] [--world]
-//   [--controller] [--json]
+//   [--controller] [--searches N] [--json]
 // Every solution for a tool pose, each with joints, configuration and flags, in the
 // solver's order (the thesis' for gpf) or by distance to the seed (DESIGN.md section
 // 5). The pose is in the robot base frame (DH frame 0), or in the world with --world.
 // Joints in deg (mm for prismatic); --controller shows and reads controller values.
 // Exit 3 when there is no solution, 2 on bad input, 4 when no solver serves the robot.
+#include <charconv>
+#include <limits>
 #include <ostream>
 
 #include "cli_cell.hpp"
@@ -13,6 +15,25 @@
 
 namespace ukms::cli {
 namespace {
+
+constexpr int kMaxSearches = 100000;
+
+// --searches N: exactly N searches of an iterative solver and no wall-clock budget, so
+// that the answer is the same on every machine and load (analytic solvers ignore it).
+int searches_option(Context& ctx, IkOptions& options) {
+  const std::optional<std::string> text = ctx.args.value("--searches");
+  if (!text) return kExitOk;
+  int n = 0;
+  const auto r = std::from_chars(text->data(), text->data() + text->size(), n);
+  if (r.ec != std::errc{} || r.ptr != text->data() + text->size() || n < 1 || n > kMaxSearches) {
+    *ctx.err << ctx.program << ": --searches: '" << *text << "' is not a whole number from 1 to " << kMaxSearches
+             << "\n";
+    return kExitUsage;
+  }
+  options.time_budget_s = std::numeric_limits<double>::infinity();
+  options.max_restarts = n - 1;
+  return kExitOk;
+}
 
 // The solver: --solver, else the one pinned in the cell, else the robot's preferred
 // list, then any supporting solver (analytic first).
@@ -73,6 +94,7 @@ int run_ik(Context& ctx) {
     options.seed = target.robot->joints();
   options.within_limits_only = ctx.args.flag("--within-limits");
   options.all_turns = ctx.args.flag("--all-turns");
+  if (int rc = searches_option(ctx, options); rc != kExitOk) return rc;
 
   int rc = kExitOk;
   const IkSolver* solver = choose_solver(ctx, target, rc);

@@ -12,10 +12,11 @@ std::span<const Command> commands() {
        &run_fk},
       {"ik", "every joint solution for a tool pose, with configuration and flags",
        "ukms ik CELL [--robot NAME] --pose X Y Z A B C [--convention thesis] [--solver ID]\n"
-       "       [--seed J1..Jn] [--nearest] [--sort] [--within-limits] [--all-turns] [--world] [--controller] [--json]",
+       "       [--seed J1..Jn] [--nearest] [--sort] [--within-limits] [--all-turns] [--world] [--controller]\n"
+       "       [--searches N] [--json]",
        {{"--robot", 1, false}, {"--pose", -1, false}, {"--convention", 1, false}, {"--solver", 1, false},
         {"--seed", -1, false}, {"--nearest", 0, false}, {"--sort", 0, false}, {"--within-limits", 0, false},
-        {"--all-turns", 0, false}, {"--world", 0, false}, {"--controller", 0, false}},
+        {"--all-turns", 0, false}, {"--world", 0, false}, {"--controller", 0, false}, {"--searches", 1, false}},
        &run_ik},
       {"convert", "legacy .wld to a YAML work cell, or YAML to YAML (load and save: loses nothing)",
        "ukms convert IN -o OUT|- [--json]", {{"-o", 1, false}}, &run_convert},

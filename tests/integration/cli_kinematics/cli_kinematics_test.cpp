@@ -159,6 +159,20 @@ TEST_CASE("ik options: --nearest with --seed, --sort, --within-limits, --all-tur
   }
 }
 
+TEST_CASE("ik --searches: the numeric solver makes exactly N searches, and the same command gives the same answer") {
+  const std::string ur5 = std::string(UKMS_SOURCE_DIR) + "/examples/ur5_cell.yaml";
+  const std::string args = "ik " + ur5 + " --pose 400 100 300 180 0 0 --searches 200 --json";
+  const Run first = run_ukms(args);
+  CAPTURE(first.err);
+  REQUIRE(first.code == 0);
+  CHECK(first.parsed()["solver"] == "numeric");
+  CHECK(first.parsed()["solutions"].size() == 8);
+  CHECK(first.err.find("from 200 searches") != std::string::npos);
+  const Run second = run_ukms(args);
+  CHECK(second.out == first.out);
+  CHECK(second.err == first.err);
+}
+
 TEST_CASE("exit codes and messages") {
   struct Case {
     const char* name;
@@ -182,6 +196,9 @@ TEST_CASE("exit codes and messages") {
       {"no such robot", "fk " + kCaseOne + " --robot R2D2 --joints 0 0 0 0 0 0", 2, "--robot: "},
       {"ambiguous robot", "fk " + kTwoRobots + " --joints 0 90 0 0 0 0", 2, "choose one with --robot"},
       {"unknown solver", "ik " + kCaseOne + " --pose 1688 0 2075 0 90 0 --solver magic", 2, "--solver: solver 'magic' is not loaded"},
+      {"searches not whole", "ik " + kCaseOne + " --pose 1688 0 2075 0 90 0 --searches 2.5", 1,
+       "--searches: '2.5' is not a whole number from 1 to 100000"},
+      {"no searches", "ik " + kCaseOne + " --pose 1688 0 2075 0 90 0 --searches 0", 1, "--searches: '0'"},
   };
   for (const Case& c : cases) {
     CAPTURE(c.name);
