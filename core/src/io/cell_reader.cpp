@@ -19,6 +19,7 @@ namespace {
 using io_detail::to_flow;
 
 constexpr int kMaxNesting = 64;  // attachment depth; deeper is a broken or hostile file
+constexpr std::size_t kMaxDataDepth = 512;  // nested lists and maps, anywhere in the file
 
 // Thrown inside the reader only; parse_work_cell turns it into an Error.
 struct ReadError {
@@ -66,6 +67,7 @@ class CellReader {
       throw ReadError{at(e.mark) + "not valid YAML: " + e.msg};
     }
     if (!root.IsMap()) throw ReadError{at(root.Mark()) + "a work cell is a map with the keys 'ukms' and 'objects'"};
+    check_finite(root, text.size());
     check_unique_keys(root);
     read_version(root);
     std::string kept;
@@ -116,6 +118,33 @@ class CellReader {
       throw ReadError{std::string(source_) + ": a key this build does not know uses YAML it cannot keep: " + kept.substr(0, 80)};
     }
     return kept;
+  }
+
+  // An alias inside the node it names (`a: &p {b: *p}`) makes the data endless, and
+  // aliases of aliases multiply it (a billion laughs): both are refused before anything
+  // walks the data. Without aliases a file has fewer nodes than bytes.
+  void check_finite(const YAML::Node& root, std::size_t text_size) const {
+    std::vector<YAML::Node> ancestors;
+    std::size_t budget = 1000000 + 4 * text_size;
+    check_finite(root, ancestors, budget);
+  }
+  void check_finite(const YAML::Node& n, std::vector<YAML::Node>& ancestors, std::size_t& budget) const {
+    if (budget == 0) fail(n, "the data grows through its aliases past 1000000 nodes plus 4 per byte of the file");
+    --budget;
+    if (!n.IsSequence() && !n.IsMap()) return;
+    for (const YAML::Node& a : ancestors)
+      if (a.is(n)) fail(n, "an alias refers to a node that contains it: the data would be endless");
+    if (ancestors.size() >= kMaxDataDepth) fail(n, "data nested deeper than " + std::to_string(kMaxDataDepth) + " levels");
+    ancestors.push_back(n);
+    if (n.IsSequence()) {
+      for (const YAML::Node& item : n) check_finite(item, ancestors, budget);
+    } else {
+      for (const auto& kv : n) {
+        check_finite(kv.first, ancestors, budget);
+        check_finite(kv.second, ancestors, budget);
+      }
+    }
+    ancestors.pop_back();
   }
 
   // Keys are plain scalars and appear once (a map is small: a quadratic scan

@@ -226,6 +226,13 @@ TEST_CASE("errors name file, line, column and field") {
       {"no name", "ukms: 1\nobjects:\n  - type: cube\n", "test.yaml:3:5: object of type 'cube' without a 'name'"},
       {"bad number", "ukms: 1\nobjects:\n  - type: cube\n    name: c\n    width: wide\n",
        "test.yaml:5:12: object 'c', field 'width': expected a number (mm), got 'wide'"},
+      {"recursive alias", "ukms: 1\nobjects:\n  - type: vendor.belt\n    name: b\n    profile: &p {h: 2, again: *p}\n",
+       "an alias refers to a node that contains it: the data would be endless"},
+      {"billion laughs",
+       "ukms: 1\na: &a [x, x, x, x, x, x, x, x, x, x]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
+       "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]\nd: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c]\n"
+       "e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d, *d]\nf: &f [*e, *e, *e, *e, *e, *e, *e, *e, *e, *e]\n",
+       "the data grows through its aliases past 1000000 nodes"},
       {"beyond a double", "ukms: 1\nobjects:\n  - type: cube\n    name: c\n    width: 1e400\n",
        "test.yaml:5:12: object 'c', field 'width': the number 1e400 is out of range for a double"},
       {"short triple", "ukms: 1\nobjects:\n  - type: cube\n    name: c\n    origin: {xyz: [1, 2]}\n",
