@@ -20,6 +20,8 @@ using io_detail::to_flow;
 
 constexpr int kMaxNesting = 64;  // attachment depth; deeper is a broken or hostile file
 constexpr std::size_t kMaxDataDepth = 512;  // nested lists and maps, anywhere in the file
+// Nodes the data may have once aliases are expanded: this many, plus 4 per byte of the file.
+constexpr std::size_t kAliasNodeAllowance = 1000000;
 
 // Thrown inside the reader only; parse_work_cell turns it into an Error.
 struct ReadError {
@@ -125,11 +127,13 @@ class CellReader {
   // walks the data. Without aliases a file has fewer nodes than bytes.
   void check_finite(const YAML::Node& root, std::size_t text_size) const {
     std::vector<YAML::Node> ancestors;
-    std::size_t budget = 1000000 + 4 * text_size;
+    std::size_t budget = kAliasNodeAllowance + 4 * text_size;
     check_finite(root, ancestors, budget);
   }
   void check_finite(const YAML::Node& n, std::vector<YAML::Node>& ancestors, std::size_t& budget) const {
-    if (budget == 0) fail(n, "the data grows through its aliases past 1000000 nodes plus 4 per byte of the file");
+    if (budget == 0)
+      fail(n, "the data grows through its aliases past " + std::to_string(kAliasNodeAllowance) +
+                  " nodes plus 4 per byte of the file");
     --budget;
     if (!n.IsSequence() && !n.IsMap()) return;
     for (const YAML::Node& a : ancestors)
