@@ -118,6 +118,44 @@ Status put_in_place(const Staged& s) {
   return Status::ok();
 }
 
+// The file a set member replaces, kept under a second name (a hard link: no copy,
+// the same permissions) until the whole set is in place.
+struct Kept {
+  bool existed = false;            // false: the set creates this file
+  std::filesystem::path backup;    // empty when the file could not be kept
+};
+
+Kept keep_previous(const std::filesystem::path& target) {
+  Kept kept;
+  struct stat st {};
+  if (::lstat(target.c_str(), &st) != 0) return kept;
+  kept.existed = true;
+  std::random_device rd;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const std::filesystem::path name =
+        folder_of(target) / ("." + target.filename().string() + ".keep" + std::to_string(rd() % 1000000));
+    if (::link(target.c_str(), name.c_str()) == 0) {
+      kept.backup = name;
+      break;
+    }
+    if (errno != EEXIST) break;  // a file system without hard links: no undo for this file
+  }
+  return kept;
+}
+
+// Undoes one file of a set that is already in place.
+void restore_previous(const std::filesystem::path& target, const Kept& kept) {
+  if (!kept.existed) {
+    ::unlink(target.c_str());
+  } else if (!kept.backup.empty()) {
+    ::rename(kept.backup.c_str(), target.c_str());
+  }
+}
+
+void forget_previous(const Kept& kept) {
+  if (!kept.backup.empty()) ::unlink(kept.backup.c_str());
+}
+
 }  // namespace
 
 void inject_atomic_write_fault(AtomicWriteFault fault, int files_before) {
@@ -139,12 +177,22 @@ Status write_files_atomically(std::span<const FileToWrite> files) {
     }
     staged.push_back(std::move(*s));
   }
+  // A set keeps its previous files until every new one is in place, so a rename that
+  // fails halfway can put back the ones already replaced.
+  std::vector<Kept> kept;
+  if (staged.size() > 1) {
+    kept.reserve(staged.size());
+    for (const Staged& s : staged) kept.push_back(keep_previous(s.target));
+  }
   for (std::size_t i = 0; i < staged.size(); ++i) {
     if (Status placed = put_in_place(staged[i]); !placed) {
       discard_from(i + 1);
+      for (std::size_t done = 0; done < i; ++done) restore_previous(staged[done].target, kept[done]);
+      for (std::size_t rest = i; rest < kept.size(); ++rest) forget_previous(kept[rest]);
       return placed;
     }
   }
+  for (const Kept& k : kept) forget_previous(k);
   return Status::ok();
 }
 

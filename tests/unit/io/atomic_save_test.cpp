@@ -123,3 +123,34 @@ TEST_CASE("a set of files is written all or none: a failure while writing the se
   CHECK(*read_file(dat) == "new dat\n");
   CHECK(files_in(dir) == 2);
 }
+
+TEST_CASE("a set of files is written all or none: a failed rename of the second puts the first back") {
+  const fs::path dir = fresh_dir("set-rename");
+  const fs::path src = dir / "PROG.src", dat = dir / "PROG.dat";
+  std::ofstream(src) << "old src\n";
+  std::ofstream(dat) << "old dat\n";
+  const std::vector<FileToWrite> files{{src, "new src\n"}, {dat, "new dat\n"}};
+
+  // The .src is renamed into place first; the .dat's rename then fails.
+  inject_atomic_write_fault(AtomicWriteFault::rename, /*files_before=*/1);
+  const Status failed = write_files_atomically(files);
+  REQUIRE_FALSE(failed.is_ok());
+  CHECK(failed.message().find(dat.string()) != std::string::npos);
+  CHECK(*read_file(src) == "old src\n");
+  CHECK(*read_file(dat) == "old dat\n");
+  CHECK(files_in(dir) == 2);  // no temporary and no kept copy left behind
+
+  // A set that creates its files removes the ones already created.
+  const fs::path new_src = dir / "NEW.src", new_dat = dir / "NEW.dat";
+  const std::vector<FileToWrite> fresh{{new_src, "src\n"}, {new_dat, "dat\n"}};
+  inject_atomic_write_fault(AtomicWriteFault::rename, /*files_before=*/1);
+  REQUIRE_FALSE(write_files_atomically(fresh).is_ok());
+  CHECK_FALSE(fs::exists(new_src));
+  CHECK_FALSE(fs::exists(new_dat));
+  CHECK(files_in(dir) == 2);
+
+  REQUIRE(write_files_atomically(files).is_ok());
+  CHECK(*read_file(src) == "new src\n");
+  CHECK(*read_file(dat) == "new dat\n");
+  CHECK(files_in(dir) == 2);
+}

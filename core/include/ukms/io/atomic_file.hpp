@@ -24,7 +24,9 @@ struct FileToWrite {
 /// Writes several files as one step: each goes to its temporary first, and only
 /// when all are written and flushed are they renamed into place. A failure while
 /// writing leaves every file as it was (a new KUKA .src never stands beside the
-/// previous export's .dat); the renames come last and rarely fail.
+/// previous export's .dat). The renames come last; if one fails, the files already
+/// renamed are put back (each replaced file is kept as a hard link until the set is
+/// in place; where the file system has no hard links, that file cannot be put back).
 Status write_files_atomically(std::span<const FileToWrite> files);
 
 /// Test hook: makes a coming write fail at a stage ("write", "rename"), to prove
