@@ -121,8 +121,8 @@ Status put_in_place(const Staged& s) {
 // The file a set member replaces, kept under a second name (a hard link: no copy,
 // the same permissions) until the whole set is in place.
 struct Kept {
-  bool existed = false;            // false: the set creates this file
-  std::filesystem::path backup;    // empty when the file could not be kept
+  bool existed = false;  // false: the set creates this file
+  std::filesystem::path backup;  // empty when the file could not be kept
 };
 
 Kept keep_previous(const std::filesystem::path& target) {
