@@ -75,6 +75,11 @@ struct Staged {
 
 Expected<Staged> stage(const std::filesystem::path& path, std::string_view content, AtomicWriteFault fault) {
   Staged staged{path, through_links(path), {}, fault};
+  // Renaming over a device, pipe or folder would replace it (as root, even /dev/null).
+  struct stat existing {};
+  const bool replaces = ::stat(staged.target.c_str(), &existing) == 0;
+  if (replaces && !S_ISREG(existing.st_mode))
+    return Error{"cannot write '" + path.string() + "': it exists and is not a regular file"};
   const int fd = open_temporary(folder_of(staged.target), staged.target.filename().string(), staged.tmp);
   if (fd < 0) return Error{"cannot write '" + path.string() + "': " + errno_text()};
   auto fail = [&](const std::string& why) {
@@ -96,10 +101,8 @@ Expected<Staged> stage(const std::filesystem::path& path, std::string_view conte
     errno = ENOSPC;
     return fail(errno_text() + " (injected)");
   }
-  struct stat existing {};
   // A replaced file keeps its permissions (a private or group-writable cell stays so).
-  if (::stat(staged.target.c_str(), &existing) == 0 && ::fchmod(fd, existing.st_mode & 07777) != 0)
-    return fail(errno_text());
+  if (replaces && ::fchmod(fd, existing.st_mode & 07777) != 0) return fail(errno_text());
   if (::fsync(fd) != 0) return fail(errno_text());
   if (::close(fd) != 0) {
     ::unlink(staged.tmp.c_str());
@@ -202,6 +205,9 @@ Status write_file_atomically(const std::filesystem::path& path, std::string_view
 }
 
 Expected<std::string> read_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  // A folder opens as a stream that reads nothing: it would load as an empty file.
+  if (std::filesystem::is_directory(path, ec)) return Error{"cannot read '" + path.string() + "': it is a folder"};
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{"cannot open '" + path.string() + "': " + errno_text()};
   std::ostringstream s;

@@ -12,7 +12,8 @@ namespace ukms {
 /// flushed and fsync'ed, then renamed over the target. On any failure the original
 /// file is untouched and the temporary removed; the error names the path and cause.
 /// A replaced file keeps its permission bits; a symbolic link is followed, so the
-/// file it names is replaced and the link stays.
+/// file it names is replaced and the link stays. A path that names a folder, a
+/// device or a pipe is refused (renaming over it would replace it).
 Status write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
 /// One file of a set for write_files_atomically.
@@ -35,7 +36,7 @@ Status write_files_atomically(std::span<const FileToWrite> files);
 enum class AtomicWriteFault { none, write, rename };
 void inject_atomic_write_fault(AtomicWriteFault fault, int files_before = 0);
 
-/// The whole file, or an error naming the path.
+/// The whole file, or an error naming the path (a folder is an error, not an empty file).
 Expected<std::string> read_file(const std::filesystem::path& path);
 
 }  // namespace ukms
