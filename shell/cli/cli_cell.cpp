@@ -1,6 +1,7 @@
 #include "cli_cell.hpp"
 
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <ostream>
 
@@ -112,9 +113,19 @@ std::vector<double> display_joints(const Chain& chain, const JointVector& q, boo
 
 std::string fixed(double v, int decimals) {
   if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0.000"
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
+  return formatted("%.*f", decimals, v);
+}
+
+std::string formatted(const char* format, ...) {
+  std::va_list args, again;
+  va_start(args, format);
+  va_copy(again, args);
+  const int size = std::vsnprintf(nullptr, 0, format, args);
+  va_end(args);
+  std::string text(size > 0 ? static_cast<std::size_t>(size) : 0, '\0');
+  if (size > 0) std::vsnprintf(text.data(), text.size() + 1, format, again);
+  va_end(again);
+  return text;
 }
 
 std::string fixed3(double v) { return fixed(v, 3); }

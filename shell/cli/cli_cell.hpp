@@ -57,6 +57,10 @@ std::string fixed3(double v);
 
 /// `v` with `decimals` decimals, never a negative zero ("-0.000").
 std::string fixed(double v, int decimals);
+
+/// printf into a string as long as the text needs (names have no length limit).
+[[gnu::format(printf, 1, 2)]] std::string formatted(const char* format, ...);
+
 /// 4x4 row-major nested arrays.
 nlohmann::json matrix_json(const Pose& p);
 

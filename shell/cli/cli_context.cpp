@@ -44,11 +44,11 @@ Expected<Args> parse_args(const std::vector<std::string>& argv, const std::vecto
         if (s.name == name) return &s;
     return nullptr;
   };
+  // A short option ("-o") is an option only where the command declares it.
+  auto declared_short = [&](const std::string& a) { return a.size() == 2 && a[0] == '-' && find_spec(a) != nullptr; };
   for (std::size_t i = 0; i < argv.size(); ++i) {
     const std::string& a = argv[i];
-    // A short option ("-o") is an option only where the command declares it.
-    const bool declared_short = a.size() == 2 && a[0] == '-' && find_spec(a) != nullptr;
-    if (!declared_short && (a.rfind("--", 0) != 0 || a == "--" || (a.size() > 2 && looks_like_number(a)))) {
+    if (!declared_short(a) && (a.rfind("--", 0) != 0 || a == "--" || (a.size() > 2 && looks_like_number(a)))) {
       args.positional.push_back(a);
       continue;
     }
@@ -74,7 +74,8 @@ Expected<Args> parse_args(const std::vector<std::string>& argv, const std::vecto
     }
     if (spec->values < 0) {
       std::size_t taken = 0;
-      while (i + 1 < argv.size() && (argv[i + 1].rfind("--", 0) != 0 || looks_like_number(argv[i + 1]))) {
+      while (i + 1 < argv.size() && !declared_short(argv[i + 1]) &&
+             (argv[i + 1].rfind("--", 0) != 0 || looks_like_number(argv[i + 1]))) {
         slot.push_back(argv[++i]);
         ++taken;
       }
@@ -95,12 +96,19 @@ Expected<Args> parse_args(const std::vector<std::string>& argv, const std::vecto
 }
 
 Expected<std::vector<double>> parse_numbers(std::string_view option, const std::vector<std::string>& text) {
+  // The bound of work-cell files: what a cell cannot hold, a command does not take
+  // either, and sums and products of such values stay finite.
+  constexpr double kMaxMagnitude = 1e15;
   std::vector<double> out;
   for (const std::string& t : text) {
     double v = 0;
     auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    const std::string what = "option '" + std::string(option) + "': '" + t + "' ";
+    if (ec == std::errc::result_out_of_range && p == t.data() + t.size())
+      return Error{what + "is out of range for a double"};
     if (ec != std::errc() || p != t.data() + t.size() || !std::isfinite(v))
-      return Error{"option '" + std::string(option) + "': '" + t + "' is not a finite number"};
+      return Error{what + "is not a finite number"};
+    if (std::abs(v) > kMaxMagnitude) return Error{what + "is out of range (magnitude above 1e15)"};
     out.push_back(v);
   }
   return out;
@@ -114,16 +122,21 @@ int Context::load_plugins() {
     for (const auto& d : *dirs) search.directories.emplace_back(d);
   search.default_locations = !args.flag("--no-default-plugins");
   const auto records = registry->discover(search);
-  // A file named explicitly must load; a folder may hold bad candidates.
-  for (const PluginRecord& r : records) {
-    const bool explicit_file =
-        std::any_of(search.files.begin(), search.files.end(), [&](const std::filesystem::path& f) {
-          std::error_code ec;
-          return std::filesystem::weakly_canonical(std::filesystem::absolute(f), ec) == r.path;
-        });
-    if (explicit_file && r.state != PluginState::loaded) {
-      *err << program << ": plugin '" << r.path.string() << "' " << to_string(r.state) << ": "
-           << r.reason << "\n";
+  // A file named explicitly must load; a folder may hold bad candidates. The same
+  // file met again (named twice, or also in a default folder) is recorded as
+  // shadowed, which is no failure once one of its records has loaded.
+  auto loaded = [&](const std::filesystem::path& path) {
+    return std::any_of(records.begin(), records.end(),
+                       [&](const PluginRecord& r) { return r.path == path && r.state == PluginState::loaded; });
+  };
+  for (const std::filesystem::path& f : search.files) {
+    std::error_code ec;
+    const std::filesystem::path path = std::filesystem::weakly_canonical(std::filesystem::absolute(f), ec);
+    if (loaded(path)) continue;
+    for (const PluginRecord& r : records) {
+      if (r.path != path) continue;
+      *err << program << ": plugin '" << r.path.string() << "' " << to_string(r.state) << ": " << r.reason
+           << "\n";
       return kExitPlugin;
     }
   }

@@ -37,7 +37,8 @@ class Args {
 };
 
 /// How a command's options are shaped: how many values each takes (-1: every
-/// following argument that does not start with "--" or that parses as a number).
+/// following argument that is a number or does not start with "--", up to a short
+/// option the command declares, such as "-o").
 struct OptionSpec {
   std::string name;
   int values = 1;

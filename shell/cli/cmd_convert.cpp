@@ -3,11 +3,12 @@
 // objects of absent plugins and unknown keys are written back as they were).
 // Warnings go to stderr (or into the JSON). Exit 2 when IN cannot be read or OUT
 // cannot be written; OUT is then left as it was (the save is atomic). OUT "-" is
-// standard output.
+// standard output; an OUT named .wld is a usage error (the output is YAML).
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "ukms/io/cell_file.hpp"
 
 namespace ukms::cli {
@@ -26,6 +27,13 @@ int run_convert(Context& ctx) {
   const bool to_stdout = *out == "-";
   if (to_stdout && ctx.json) {
     *ctx.err << ctx.program << ": -o - and --json both write to standard output; choose one\n";
+    return kExitUsage;
+  }
+  // The output is YAML; under a .wld name every later command would read it as a
+  // legacy file and fail, and `convert CS.WLD -o CS.WLD` would lose the original.
+  if (!to_stdout && is_legacy_wld_path(*out)) {
+    *ctx.err << ctx.program << ": -o: '" << *out
+             << "' is a legacy .wld name, but convert writes YAML; name the output .yaml\n";
     return kExitUsage;
   }
   if (int rc = ctx.load_plugins(); rc != kExitOk) return rc;
@@ -48,14 +56,12 @@ int run_convert(Context& ctx) {
     return kExitInput;
   }
   if (ctx.json) {
-    *ctx.out << nlohmann::json{{"input", in.string()},
-                               {"output", *out},
-                               {"legacy", is_legacy_wld_path(in)},
-                               {"objects", cell->scene.size()},
-                               {"paths", cell->paths.size()},
-                               {"warnings", warnings}}
-                    .dump(2)
-             << "\n";
+    print_json(*ctx.out, {{"input", in.string()},
+                          {"output", *out},
+                          {"legacy", is_legacy_wld_path(in)},
+                          {"objects", cell->scene.size()},
+                          {"paths", cell->paths.size()},
+                          {"warnings", warnings}});
   } else {
     *ctx.out << "wrote " << *out << ": " << cell->scene.size() << " objects, " << cell->paths.size()
              << (cell->paths.size() == 1 ? " path" : " paths") << "\n";

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "json_output.hpp"
+#include "ukms/export/export_settings.hpp"
 #include "ukms/io/atomic_file.hpp"
 #include "ukms/io/cell_file.hpp"
 #include "ukms/io/cell_path.hpp"
@@ -32,7 +34,7 @@ int run_export(Context& ctx) {
       nlohmann::json formats = nlohmann::json::array();
       for (const Exporter* e : ctx.registry->exporters())
         formats.push_back({{"id", std::string(e->id())}, {"label", std::string(e->label())}});
-      *ctx.out << nlohmann::json{{"formats", formats}}.dump(2) << "\n";
+      print_json(*ctx.out, {{"formats", formats}});
     } else {
       list_formats(ctx, *ctx.out);
     }
@@ -65,7 +67,13 @@ int run_export(Context& ctx) {
       }
       options.settings[s.substr(0, eq)] = s.substr(eq + 1);
     }
-  if (auto t = ctx.args.value("--timestamp")) options.timestamp = *t;
+  if (auto t = ctx.args.value("--timestamp")) {
+    options.timestamp = *t;
+    if (auto valid = export_timestamp(options); !valid) {  // every format, not only those that write it
+      *ctx.err << ctx.program << ": --timestamp: " << valid.error().message << "\n";
+      return kExitInput;
+    }
+  }
 
   std::vector<std::string> warnings;
   auto cell = open_work_cell(ctx.args.positional[0], *ctx.registry, &warnings);
@@ -85,6 +93,9 @@ int run_export(Context& ctx) {
     }
   } else if (cell->paths.size() == 1) {
     path = &cell->paths[0];
+  } else if (cell->paths.empty()) {  // as `ukms path`: the cell, not the command line, lacks it
+    *ctx.err << ctx.program << ": " << ctx.args.positional[0] << ": the cell has no paths\n";
+    return kExitInput;
   } else {
     *ctx.err << ctx.program << ": the cell has " << cell->paths.size() << " paths; choose one with --path\n";
     return kExitUsage;
@@ -120,10 +131,10 @@ int run_export(Context& ctx) {
     if (!ctx.json) *ctx.out << f.path.string() << "  (" << f.content.size() << " bytes)\n";
   }
   if (ctx.json)
-    *ctx.out << nlohmann::json{{"format", std::string(exporter->id())}, {"path", path->name},
-                               {"moves", program->moves.size()}, {"files", written}}
-                    .dump(2)
-             << "\n";
+    print_json(*ctx.out, {{"format", std::string(exporter->id())},
+                          {"path", path->name},
+                          {"moves", program->moves.size()},
+                          {"files", written}});
   return kExitOk;
 }
 

@@ -6,6 +6,7 @@
 
 #include "cli_cell.hpp"
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "ukms/kinematics/configuration.hpp"
 #include "ukms/kinematics/forward.hpp"
 
@@ -64,7 +65,7 @@ int run_fk(Context& ctx) {
                        {"convention", std::string(to_string(convention))}};
     if (has_arm_elbow_wrist(chain))
       out["config"] = {{"arm", config.arm}, {"elbow", config.elbow}, {"wrist", config.wrist}};
-    *ctx.out << out.dump(2) << "\n";
+    print_json(*ctx.out, out);
   } else {
     *ctx.out << "robot " << target.name << "\n"
              << "joints (" << (controller ? "controller, " : "") << "deg/mm): "

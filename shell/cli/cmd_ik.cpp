@@ -12,6 +12,7 @@
 
 #include "cli_cell.hpp"
 #include "commands.hpp"
+#include "json_output.hpp"
 
 namespace ukms::cli {
 namespace {
@@ -120,13 +121,11 @@ int run_ik(Context& ctx) {
                            {"position_error_mm", s.position_error_mm},
                            {"orientation_error_rad", s.orientation_error_rad}});
     }
-    *ctx.out << nlohmann::json{{"robot", target.name},
-                               {"solver", std::string(solver->id())},
-                               {"status", std::string(to_string(result.status))},
-                               {"message", result.message},
-                               {"solutions", solutions}}
-                    .dump(2)
-             << "\n";
+    print_json(*ctx.out, {{"robot", target.name},
+                          {"solver", std::string(solver->id())},
+                          {"status", std::string(to_string(result.status))},
+                          {"message", result.message},
+                          {"solutions", solutions}});
   } else {
     *ctx.out << "solver " << solver->id() << ": " << to_string(result.status) << ", " << result.solutions.size()
              << (result.solutions.size() == 1 ? " solution" : " solutions") << "\n";

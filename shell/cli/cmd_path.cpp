@@ -11,6 +11,7 @@
 
 #include "cli_cell.hpp"
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "ukms/io/cell_path.hpp"
 #include "ukms/scene/robot.hpp"
 
@@ -68,17 +69,15 @@ nlohmann::json to_json(const PathProblem& problem, const PathSolution& s, double
   if (step > 0) {
     nlohmann::json samples = nlohmann::json::array();
     for (const TrajectorySample& x : s.trajectory) samples.push_back({{"t", x.t}, {"joints", display_joints(problem.chain, x.q)}});
-    out["trajectory"] = {{"step_s", step}, {"samples", samples}};
+    out["trajectory"] = {{"step_s", s.trajectory_step_s}, {"samples", samples}};
   }
   return out;
 }
 
 void print_text(std::ostream& out, const PathProblem& problem, const PathSolution& s) {
   out << "path '" << s.path_name << "'  robot '" << s.robot_name << "'  solver " << s.solver_id << "\n";
-  char line[512];
-  std::snprintf(line, sizeof line, "%3s  %-16s %-8s %-20s %-9s %-8s %9s  %s\n", "#", "target", "move", "rule",
-                "A  E  W", "reach", "arrive s", "joints (deg|mm)");
-  out << line;
+  out << formatted("%3s  %-16s %-8s %-20s %-9s %-8s %9s  %s\n", "#", "target", "move", "rule", "A  E  W", "reach",
+                   "arrive s", "joints (deg|mm)");
   bool stopped = false;  // the robot stops at the first move that cannot run: no arrival after it
   for (std::size_t i = 0; i < s.targets.size(); ++i) {
     const TargetSolution& t = s.targets[i];
@@ -86,21 +85,13 @@ void print_text(std::ostream& out, const PathProblem& problem, const PathSolutio
                                indicator(t.configuration.wrist);
     const char* reach = !t.reachable ? "NO" : t.reached ? "ok" : "blocked";
     std::string joints;
-    for (double v : display_joints(problem.chain, t.joints)) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%9s", fixed3(v).c_str());
-      joints += buf;
-    }
+    for (double v : display_joints(problem.chain, t.joints)) joints += formatted("%9s", fixed3(v).c_str());
     stopped = stopped || !t.reached;
-    char arrive[32];
-    if (!stopped && t.end_time_s >= t.start_time_s)
-      std::snprintf(arrive, sizeof arrive, "%9.3f", t.end_time_s);
-    else
-      std::snprintf(arrive, sizeof arrive, "%9s", "-");
-    std::snprintf(line, sizeof line, "%3zu  %-16s %-8s %-20s %-9s %-8s %s %s\n", i + 1, t.target.c_str(),
-                  std::string(to_string(t.type)).c_str(), std::string(to_string(t.rule)).c_str(), config.c_str(),
-                  reach, arrive, joints.c_str());
-    out << line;
+    const std::string arrive = !stopped && t.end_time_s >= t.start_time_s ? formatted("%9.3f", t.end_time_s)
+                                                                          : formatted("%9s", "-");
+    out << formatted("%3zu  %-16s %-8s %-20s %-9s %-8s %s %s\n", i + 1, t.target.c_str(),
+                     std::string(to_string(t.type)).c_str(), std::string(to_string(t.rule)).c_str(), config.c_str(),
+                     reach, arrive.c_str(), joints.c_str());
     out << "     why: " << t.explanation << "\n";
     if (const auto flags = flag_names(t.flags); !flags.empty()) {
       out << "     flags:";
@@ -113,15 +104,14 @@ void print_text(std::ostream& out, const PathProblem& problem, const PathSolutio
   } else {
     out << "findings:\n";
     for (const Finding& f : s.findings) {
-      std::snprintf(line, sizeof line, "  move %d (%s) at %.1f%%: %s %s: ", f.segment + 1,
-                    s.targets[static_cast<std::size_t>(f.segment)].target.c_str(), 100.0 * f.fraction,
-                    std::string(to_string(f.severity)).c_str(), std::string(to_string(f.kind)).c_str());
-      out << line << f.message << "\n";
+      out << formatted("  move %d (%s) at %.1f%%: %s %s: ", f.segment + 1,
+                       s.targets[static_cast<std::size_t>(f.segment)].target.c_str(), 100.0 * f.fraction,
+                       std::string(to_string(f.severity)).c_str(), std::string(to_string(f.kind)).c_str())
+          << f.message << "\n";
     }
   }
-  std::snprintf(line, sizeof line, "cycle time: %.3f s%s\n", s.cycle_time_s,
-                s.complete() ? "" : " (the robot stops at the first move that cannot run)");
-  out << line;
+  out << formatted("cycle time: %.3f s%s\n", s.cycle_time_s,
+                   s.complete() ? "" : " (the robot stops at the first move that cannot run)");
 }
 
 }  // namespace
@@ -181,7 +171,7 @@ int run_path(Context& ctx) {
       print_text(*ctx.out, *problem, solution);
     }
   }
-  if (ctx.json) *ctx.out << nlohmann::json{{"cell", file}, {"paths", all}}.dump(2) << "\n";
+  if (ctx.json) print_json(*ctx.out, {{"cell", file}, {"paths", all}});
   if (!complete) *ctx.err << ctx.program << ": the path does not run as programmed (see the findings)\n";
   return complete ? kExitOk : kExitNoSolution;
 }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "json_output.hpp"
 
 namespace ukms::cli {
 namespace {
@@ -84,7 +85,7 @@ int run_plugins(Context& ctx) {
     if (ctx.json) {
       nlohmann::json j = to_json(r);
       j["provides"] = provides_json(*ctx.registry, r);
-      *ctx.out << j.dump(2) << "\n";
+      print_json(*ctx.out, j);
     } else {
       print_text(*ctx.out, {&r, 1});
     }
@@ -99,7 +100,7 @@ int run_plugins(Context& ctx) {
       j["provides"] = provides_json(*ctx.registry, r);
       all.push_back(std::move(j));
     }
-    *ctx.out << nlohmann::json{{"plugins", all}}.dump(2) << "\n";
+    print_json(*ctx.out, {{"plugins", all}});
   } else {
     print_text(*ctx.out, records);
     *ctx.out << summary(records) << "\n";

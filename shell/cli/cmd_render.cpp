@@ -13,6 +13,7 @@
 #include "ukms/scene/robot.hpp"
 
 #ifdef UKMS_HAVE_RENDER
+#include "json_output.hpp"
 #include "render/offscreen_render.hpp"
 #endif
 
@@ -136,12 +137,10 @@ int run_render(Context& ctx) {
     return kExitInput;
   }
   if (ctx.json)
-    *ctx.out << nlohmann::json{{"file", *output},
-                               {"width", request.width},
-                               {"height", request.height},
-                               {"view", std::string(render::to_string(request.view))}}
-                    .dump(2)
-             << "\n";
+    print_json(*ctx.out, {{"file", *output},
+                          {"width", request.width},
+                          {"height", request.height},
+                          {"view", std::string(render::to_string(request.view))}});
   else
     *ctx.out << "wrote " << *output << " (" << request.width << "x" << request.height << ", "
              << render::to_string(request.view) << " view)\n";

@@ -311,6 +311,7 @@ class PathRun {
     if (!(step > 0.0)) return;
     const double total = solution_.cycle_time_s;
     if (total / step > static_cast<double>(kMaxTrajectorySamples)) step = total / kMaxTrajectorySamples;
+    solution_.trajectory_step_s = step;
     const auto count = static_cast<std::size_t>(std::floor(total / step + 1e-9));
     solution_.trajectory.reserve(count + 2);
     for (std::size_t k = 0; k <= count; ++k) {

@@ -189,6 +189,14 @@ TEST_CASE("exit codes and messages") {
       {"wrong joint count", "fk " + kCaseOne + " --joints 0 90 0", 2, "--joints: the robot has 6 joints, got 3 values"},
       {"seed size", "ik " + kCaseOne + " --pose 1688 0 2075 0 90 0 --seed 1 2", 2, "--seed: the robot has 6 joints"},
       {"joint not a number", "fk " + kCaseOne + " --joints 0 90 0 0 0 nan", 1, "'nan' is not a finite number"},
+      // Values a cell could not hold: before, 1e308 printed as a wrong 47-digit joint
+      // and a pose at 1e308 mm was "inf mm beyond" the reach.
+      {"joint beyond the cell bound", "fk " + kCaseOne + " --joints 1e308 90 0 0 0 0", 1,
+       "--joints': '1e308' is out of range (magnitude above 1e15)"},
+      {"pose beyond the cell bound", "ik " + kCaseOne + " --pose 1e16 0 0 0 0 0", 1,
+       "--pose': '1e16' is out of range (magnitude above 1e15)"},
+      {"number beyond a double", "ik " + kCaseOne + " --pose 1 2 1e-400 4 5 6", 1,
+       "'1e-400' is out of range for a double"},
       {"missing joints", "fk " + kCaseOne, 1, "missing --joints"},
       {"missing cell", "fk --joints 0 0 0 0 0 0", 1, "missing CELL"},
       {"unknown option", "ik " + kCaseOne + " --pose 1 2 3 4 5 6 --frobnicate", 1, "unknown option '--frobnicate'"},

@@ -106,6 +106,33 @@ TEST_CASE("ukms path: exit 3 when a target is unreachable, with the finding") {
   std::filesystem::remove(file);
 }
 
+TEST_CASE("ukms path: a target name of 600 characters keeps its whole row") {
+  // The rows were printed into 512 bytes: a long name cut off the joints, the reach
+  // and the line break.
+  std::string text = read(kCell);
+  const std::string name(600, 'n');
+  for (const std::string from : {"name: P3", "target: P3"}) {
+    REQUIRE(text.find(from) != std::string::npos);
+    text.replace(text.find(from), from.size(), from.substr(0, from.size() - 2) + name);
+  }
+  const auto file = ukms::test::scratch_dir("cli_path") / "long_name.yaml";
+  std::ofstream(file) << text;
+  const Run r = run_ukms(file.string());
+  CHECK(r.code == 0);
+  std::istringstream lines(r.out);
+  std::string line;
+  bool found = false;
+  while (std::getline(lines, line))
+    if (line.find(name) != std::string::npos) {
+      found = true;
+      CHECK(line.rfind("  3  " + name, 0) == 0);
+      CHECK(line.find(" ok ") != std::string::npos);  // the reach column, after the name
+      CHECK(line.find("-15.635") != std::string::npos);  // the joints, at the end
+    }
+  CHECK(found);
+  std::filesystem::remove(file);
+}
+
 TEST_CASE("ukms path: usage and input errors") {
   CHECK(run_ukms("").code == 1);
   CHECK(run_ukms(kCell + " --trajectory -1").code == 1);

@@ -159,8 +159,9 @@ TEST_CASE("the robot's colour appears where its joints project") {
   const fs::path cell = fs::path(UKMS_SOURCE_DIR) / "examples" / "case_study_1.yaml";
   const fs::path png = out_dir() / "robot_joints.png";
   const char* joints = "0 100 10 0 40 0";
-  REQUIRE_MESSAGE(run("render " + cell.string() + " -o " + png.string() +
-                      " --view front --size 640x480 --no-grid --joints " + joints) == 0,
+  // -o right after the joint list: a declared short option ends the list.
+  REQUIRE_MESSAGE(run("render " + cell.string() + " --view front --size 640x480 --no-grid --joints " + joints +
+                      " -o " + png.string()) == 0,
                   last_log());
   auto img = render::read_png(png);
   REQUIRE(img);

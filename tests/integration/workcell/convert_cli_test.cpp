@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -91,11 +92,37 @@ TEST_CASE("convert: bad input exits 2 naming file, line and field, and writes no
   CHECK(legacy.exit_code == 2);
   CHECK(legacy.err.find("bad.wld:2:3: C3dObjectCube, field 'Width': 'abc' is not a number") != std::string::npos);
   CHECK(slurp(out) == "previous\n");
+
+  // A folder given as IN read as an empty file, and saved an empty cell over OUT.
+  const fs::path folder = work_dir() / "folder.yaml";
+  fs::create_directories(folder);
+  const Run dir_in = convert("'" + folder.string() + "' -o '" + out.string() + "'");
+  CHECK(dir_in.exit_code == 2);
+  CHECK(dir_in.err.find("cannot read '" + folder.string() + "': it is a folder") != std::string::npos);
+  CHECK(slurp(out) == "previous\n");
+
+  // Renaming over a pipe (or, as root, a device such as /dev/null) replaced it.
+  const fs::path pipe = work_dir() / "pipe.yaml";
+  fs::remove(pipe);
+  REQUIRE(::mkfifo(pipe.c_str(), 0600) == 0);
+  const Run to_pipe = convert("'" + source("examples/case_study_1.yaml") + "' -o '" + pipe.string() + "'");
+  CHECK(to_pipe.exit_code == 2);
+  CHECK(to_pipe.err.find("cannot write '" + pipe.string() + "': it exists and is not a regular file") !=
+        std::string::npos);
+  CHECK(fs::is_fifo(pipe));
 }
 
 TEST_CASE("convert: usage errors exit 1") {
   CHECK(convert("'" + source("examples/case_study_1.yaml") + "'").exit_code == 1);  // no -o
   CHECK(convert("-o x.yaml").exit_code == 1);                                      // no IN
+  // YAML under a .wld name would be read as a legacy file: `convert CS.WLD -o CS.WLD`
+  // lost the original.
+  const fs::path wld = work_dir() / "CS.WLD";
+  fs::copy_file(source("examples/legacy/case_study_1.wld"), wld, fs::copy_options::overwrite_existing);
+  const Run same = convert("'" + wld.string() + "' -o '" + wld.string() + "'");
+  CHECK(same.exit_code == 1);
+  CHECK(same.err.find("is a legacy .wld name, but convert writes YAML") != std::string::npos);
+  CHECK(slurp(wld) == slurp(source("examples/legacy/case_study_1.wld")));
 }
 
 TEST_CASE("convert --json reports counts and warnings, and an unknown type is kept") {
@@ -106,6 +133,14 @@ TEST_CASE("convert --json reports counts and warnings, and an unknown type is ke
   CHECK(r.out.find("\"objects\": 1") != std::string::npos);
   CHECK(r.out.find("vendor.thing") != std::string::npos);  // the warning
   CHECK(slurp(out).find("  - {type: vendor.thing, name: t, size: 3}\n") != std::string::npos);  // as written
+
+  // A file name that is not UTF-8 (here Latin-1 "caf\xe9"): the JSON failed after the
+  // file was written; it now carries U+FFFD in the name.
+  const fs::path latin1 = work_dir() / "caf\xe9.yaml";
+  const Run named = convert("'" + in.string() + "' -o '" + latin1.string() + "' --json");
+  CHECK(named.exit_code == 0);
+  CHECK(named.out.find("caf\xef\xbf\xbd.yaml") != std::string::npos);
+  CHECK(fs::exists(latin1));
 }
 
 TEST_CASE("convert -o - writes the YAML to standard output and warnings to standard error") {

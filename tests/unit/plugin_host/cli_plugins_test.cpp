@@ -128,6 +128,17 @@ TEST_CASE("ukms --plugin FILE with a good file loads it") {
   CHECK(r.out.find("loaded  fixture.good 1.2.3") != std::string::npos);
 }
 
+TEST_CASE("ukms --plugin FILE met twice loads it once: the second record is no failure") {
+  // Named twice here; a user's --plugin of a file that is also in a default folder
+  // gives the same second record ("shadowed: the same file is already loaded").
+  ScratchDir dir("cli-twice");
+  const std::string good = fixture("good_objects").string();
+  const RunResult r = ukms_cli({"plugins", "--no-default-plugins", "--plugin", good, "--plugin", good}, dir.path());
+  CAPTURE(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("loaded  fixture.good 1.2.3") != std::string::npos);
+}
+
 TEST_CASE("ukms plugins --inspect FILE shows one file, a bad one exits 4") {
   ScratchDir dir("cli-inspect");
   const RunResult good = ukms_cli({"plugins", "--inspect", fixture("good_objects").string(), "--json"}, dir.path());

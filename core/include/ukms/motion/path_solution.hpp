@@ -82,9 +82,12 @@ struct PathSolution {
   /// Time until the robot stops: the whole path when complete(), else up to the start
   /// of the first segment that cannot run.
   double cycle_time_s = 0.0;
-  /// Sampled at PathOptions::trajectory_step_s (empty when that is 0); the last sample
-  /// is at cycle_time_s.
+  /// Sampled every trajectory_step_s (empty when PathOptions::trajectory_step_s is 0);
+  /// the last sample is at cycle_time_s.
   std::vector<TrajectorySample> trajectory;
+  /// The step used: PathOptions::trajectory_step_s, or longer where that step would
+  /// make more than a million samples.
+  double trajectory_step_s = 0.0;
 
   /// No error finding: every move runs as programmed.
   bool complete() const;
