@@ -164,13 +164,17 @@ LintResult lint_kuka_krl(const std::vector<ExportedFile>& files, const LintOptio
     for (const LintMove& mv : moves_by[s]) r.moves.push_back(mv);
     for (const std::string& c : calls_by[s]) for (const LintMove& mv : moves_by[c]) r.moves.push_back(mv);
   }
+  const auto& st = options.export_options.settings;
+  bool axis_x = false;
+  if (auto it = st.find("kuka.tool_axis"); it != st.end()) axis_x = it->second == "x";
+  const Pose turn_back = make_pose(Vector3::Zero(), axis_x ? rot_y(deg_to_rad(90.0)) : Matrix3::Identity());
+  // $TOOL is in KUKA's flange frame (x out of the flange with tool_axis x): back to
+  // the modelled flange's.
+  r.tool = turn_back.inverse() * r.tool * turn_back;
   if (options.chain) {
     const Chain& chain = *options.chain;
-    bool elbow_inverted = false, axis_x = false;
-    const auto& st = options.export_options.settings;
+    bool elbow_inverted = false;
     if (auto it = st.find("kuka.elbow_polarity"); it != st.end()) elbow_inverted = it->second == "-1";
-    if (auto it = st.find("kuka.tool_axis"); it != st.end()) axis_x = it->second == "x";
-    const Pose turn_back = make_pose(Vector3::Zero(), axis_x ? rot_y(deg_to_rad(90.0)) : Matrix3::Identity());
     const Pose frame = options.base_T_user_frame;
     std::optional<JointVector> q;
     for (const LintMove& mv : r.moves)

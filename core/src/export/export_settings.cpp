@@ -62,6 +62,12 @@ Expected<Timestamp> export_timestamp(const ExportOptions& options) {
                   field(8, 2, 1, 31, t.day) && field(11, 2, 0, 23, t.hour) &&
                   field(14, 2, 0, 59, t.minute) && field(17, 2, 0, 59, t.second);
   if (!ok) return Error{"timestamp '" + s + "' is not 'YYYY-MM-DD hh:mm:ss'"};
+  static constexpr int kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  const bool leap = (t.year % 4 == 0 && t.year % 100 != 0) || t.year % 400 == 0;
+  const int days = t.month == 2 && leap ? 29 : kDays[t.month - 1];
+  if (t.day > days)
+    return Error{"timestamp '" + s + "': month " + std::to_string(t.month) + " of " + std::to_string(t.year) +
+                 " has " + std::to_string(days) + " days"};
   return t;
 }
 

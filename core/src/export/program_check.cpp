@@ -38,4 +38,26 @@ Status check_six_axis_arm(const Program& program, std::string_view vendor) {
                (program.chain.dof() >= 6 ? " (not all revolute)" : "")};
 }
 
+Status check_controller_ranges(const Program& program, std::string_view vendor, const ControllerRanges& ranges) {
+  const std::string who = "the " + std::string(vendor) + " exporter";
+  auto range = [](auto lo, auto hi) { return std::to_string(lo) + ".." + std::to_string(hi); };
+  if (ranges.numbered_frames) {
+    if (program.tool_number < ranges.min_tool || program.tool_number > ranges.max_tool)
+      return Error{"tool " + std::to_string(program.tool_number) + ": " + who + " writes tool numbers " +
+                   range(ranges.min_tool, ranges.max_tool)};
+    if (program.user_frame_number < ranges.min_user_frame || program.user_frame_number > ranges.max_user_frame)
+      return Error{"user frame " + std::to_string(program.user_frame_number) + ": " + who +
+                   " writes user-frame numbers " + range(ranges.min_user_frame, ranges.max_user_frame)};
+  }
+  for (std::size_t i = 0; i < program.moves.size(); ++i) {
+    const ProgramMove& m = program.moves[i];
+    if (m.type == MoveType::joint) continue;  // % of the maximum: written within 1..100
+    if (m.speed >= ranges.min_linear_mm_s && m.speed <= ranges.max_linear_mm_s) continue;
+    return Error{"move " + std::to_string(i + 1) + " ('" + m.target_name + "'): speed " + fixed(m.speed, 3) +
+                 " mm/s is outside what " + who + " writes, " + fixed(ranges.min_linear_mm_s, 1) + " to " +
+                 fixed(ranges.max_linear_mm_s, 0) + " mm/s"};
+  }
+  return Status::ok();
+}
+
 }  // namespace ukms

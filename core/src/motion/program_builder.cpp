@@ -3,6 +3,19 @@
 namespace ukms {
 
 Expected<Program> make_program(const PathProblem& problem, const PathSolution& solution) {
+  // A program has one tool and one user frame (its header and every point carry
+  // them); writing a later move's numbers as the first move's would run it in the
+  // wrong frame without an alarm.
+  for (std::size_t i = 1; i < problem.moves.size(); ++i) {
+    const ResolvedMove& first = problem.moves.front();
+    const ResolvedMove& m = problem.moves[i];
+    if (m.tool == first.tool && m.user_frame == first.user_frame) continue;
+    return Error{"path '" + problem.path_name + "' cannot be exported as one program: move " + std::to_string(i + 1) +
+                 " (to '" + m.target_name + "') uses tool " + std::to_string(m.tool) + " and user frame " +
+                 std::to_string(m.user_frame) + ", move 1 uses tool " + std::to_string(first.tool) +
+                 " and user frame " + std::to_string(first.user_frame) +
+                 "; a program has one of each: make one path per tool and user frame"};
+  }
   if (!solution.complete()) {
     std::string list;
     for (const Finding& f : solution.findings) {

@@ -162,10 +162,13 @@ class Writer {
       for (std::size_t idx : data) declared[idx] = true;
       // Leaves room for "_run" within the 32-character identifier limit.
       const std::string name = points_.names().make(module_.substr(0, 22) + "_" + std::to_string(++part));
+      // Procedures share the global namespace with the data: a target named like one
+      // would make the modules refuse to load.
+      const std::string proc = points_.names().make(name + "_run");
       std::vector<std::string> body;
       emit_steps(steps, begin, end, body);
-      files.push_back({name + ".mod", module_text(name, name + "_run", false, data, body)});
-      main_body.push_back(name + "_run;");
+      files.push_back({name + ".mod", module_text(name, proc, false, data, body)});
+      main_body.push_back(proc + ";");
       begin = end;
     }
     files.insert(files.begin(), ExportedFile{module_ + ".mod", module_text(module_, "main", true, {}, main_body)});
@@ -277,6 +280,9 @@ Expected<std::vector<ExportedFile>> write_mod(const Program& program, const Expo
   if (!settings) return settings.error();
   if (Status s = check_six_axis_arm(program, "abb-rapid"); !s) return Error{s.message()};
   if (Status s = check_solutions(program); !s) return Error{s.message()};
+  // Tool and work object are named data, not numbers; speeddata v_tcp is 1..7000 mm/s.
+  const ControllerRanges ranges{.numbered_frames = false, .min_linear_mm_s = 0.5, .max_linear_mm_s = 7000};
+  if (Status s = check_controller_ranges(program, "abb-rapid", ranges); !s) return Error{s.message()};
   return Writer(program, *settings, options.cartesian).run();
 }
 

@@ -104,9 +104,9 @@ class Writer {
         it.via_q = *m.via_joints;
       }
       if (m.type == MoveType::joint)
-        it.speed = std::to_string(std::clamp(static_cast<int>(std::lround(m.speed)), 1, 100)) + "%";
-      else
-        it.speed = std::to_string(std::max(1L, std::lround(m.speed))) + "mm/sec";
+        it.speed = std::to_string(std::lround(std::clamp(m.speed, 1.0, 100.0))) + "%";
+      else  // within 0.5..4000 (check_controller_ranges)
+        it.speed = std::to_string(std::lround(m.speed)) + "mm/sec";
       const bool last = i + 1 == program_.moves.size();
       it.termination = (m.zone_mm <= 0.0 || last)
                            ? "FINE"
@@ -290,6 +290,11 @@ Expected<std::vector<ExportedFile>> write_ls(const Program& program, const Expor
   if (!settings) return settings.error();
   if (Status s = check_six_axis_arm(program, "fanuc-ls"); !s) return Error{s.message()};
   if (Status s = check_solutions(program); !s) return Error{s.message()};
+  // UFRAME 0 is the world frame; 9 user frames and 10 tools without the extended
+  // frames option. L speeds are whole mm/sec.
+  const ControllerRanges ranges{.min_tool = 1, .max_tool = 10, .min_user_frame = 0, .max_user_frame = 9,
+                                .min_linear_mm_s = 0.5, .max_linear_mm_s = 4000};
+  if (Status s = check_controller_ranges(program, "fanuc-ls", ranges); !s) return Error{s.message()};
   auto time = export_timestamp(options);
   if (!time) return time.error();
   Writer w(program, *settings, *time);

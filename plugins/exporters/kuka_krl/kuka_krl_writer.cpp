@@ -240,7 +240,9 @@ class Writer {
       const std::string robot = sanitize_text(program_.robot_name, kCommentForbidden, kCommentLength);
       line("; UKMS export for robot: " + (robot.empty() ? std::string("?") : robot));
       line("BAS (#INITMOV, 0)");
-      const Pose tool = program_.flange_T_tool * tool_turn_;
+      // The tool frame turned as the targets are, and expressed in KUKA's flange
+      // frame, which is the modelled flange turned the same way (x out of the flange).
+      const Pose tool = tool_turn_.inverse() * program_.flange_T_tool * tool_turn_;
       const std::string t = std::to_string(program_.tool_number), b = std::to_string(program_.user_frame_number);
       if (settings_.inline_frames) {
         line("$TOOL = " + frame_text(tool));
@@ -289,6 +291,12 @@ Expected<std::vector<ExportedFile>> write_krl(const Program& program, const Expo
   if (!settings) return settings.error();
   if (Status s = check_six_axis_arm(program, "kuka-krl"); !s) return Error{s.message()};
   if (Status s = check_solutions(program); !s) return Error{s.message()};
+  // TOOL_DATA[1..16] and BASE_DATA[1..32] of KSS 8 (inline frames write no numbers);
+  // $VEL.CP is m/s with four decimals.
+  const ControllerRanges ranges{.numbered_frames = !settings->inline_frames, .min_tool = 1, .max_tool = 16,
+                                .min_user_frame = 1, .max_user_frame = 32,
+                                .min_linear_mm_s = 0.1, .max_linear_mm_s = 3000};
+  if (Status s = check_controller_ranges(program, "kuka-krl", ranges); !s) return Error{s.message()};
   return Writer(program, *settings, options.cartesian).run();
 }
 

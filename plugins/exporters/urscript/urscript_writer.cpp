@@ -71,6 +71,9 @@ Expected<std::vector<ExportedFile>> write_script(const Program& program, const E
     return Error{"the urscript exporter writes six-joint arms; robot '" + program.robot_name + "' has " +
                  std::to_string(program.chain.dof()) + " joints"};
   if (Status s = check_solutions(program); !s) return Error{s.message()};
+  // The TCP is set, not numbered; movel's v is m/s with four decimals.
+  const ControllerRanges ranges{.numbered_frames = false, .min_linear_mm_s = 0.1, .max_linear_mm_s = 3000};
+  if (Status s = check_controller_ranges(program, "urscript", ranges); !s) return Error{s.message()};
   const Settings& st = *settings;
   const Chain chain = program_chain(program);
 

@@ -2,6 +2,8 @@
 // programs split; tool and user frames come out right; bad input is refused.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+
 #include "case_study_programs.hpp"
 #include "export_harness.hpp"
 #include "ukms/kinematics/forward.hpp"
@@ -44,6 +46,17 @@ TEST_CASE("exporters: names that clash after sanitising are made unique") {
     export_linted(id, p, fixed_time(), &parsed);  // the lint rejects duplicate declarations
     CHECK(parsed.moves.size() == p.moves.size());
   }
+  // A split RAPID program's part procedures ("path_1_run") share the namespace with the
+  // targets: a target named like one was declared twice.
+  Program split = case_study_1_program();
+  split.name = "path";
+  split.moves[2].target_name = "path_1_run";
+  ExportOptions o = fixed_time();
+  o.settings["abb.max_lines"] = "20";
+  lint::LintResult parsed;
+  const auto files = export_linted("abb-rapid", split, o, &parsed);
+  CHECK(files.size() > 2);
+  CHECK(parsed.moves.size() == split.moves.size());
 }
 
 TEST_CASE("exporters: long programs split into parts and a main that calls them") {
@@ -104,6 +117,66 @@ TEST_CASE("exporters: tool and user frame, and the poses read back in the user f
             (id == "fanuc-ls" ? 1e9 : 2e-3));
     }
   }
+  // KUKA with tool_axis x: $TOOL is in KUKA's flange frame (x out of the flange), as
+  // the lint reads it back; before, it came out turned by Ry(-90) in the model's.
+  ExportOptions o = fixed_time();
+  o.settings = {{"kuka.frames", "inline"}, {"kuka.tool_axis", "x"}};
+  lint::LintResult parsed;
+  export_linted("kuka-krl", p, o, &parsed);
+  CHECK(pose_distance(parsed.tool, p.flange_T_tool).position_mm < 1e-3);
+  CHECK(pose_distance(parsed.tool, p.flange_T_tool).orientation_rad < 1e-6);
+  // A tool 150 mm straight out of the flange is X 150 with no rotation.
+  Program straight = case_study_1_program();
+  straight.flange_T_tool = make_pose(Vector3(0, 0, 150), Matrix3::Identity());
+  for (ProgramMove& m : straight.moves) m.base_T_target = forward_kinematics(program_chain(straight), m.joints);
+  const auto files = export_linted("kuka-krl", straight, o);
+  CHECK(files[0].content.find("$TOOL = {X 150.000,Y 0.000,Z 0.000,A 0.0000,B 0.0000,C 0.0000}") !=
+        std::string::npos);
+}
+
+TEST_CASE("exporters: speeds and frame numbers a controller does not take are refused, naming the move") {
+  struct Case {
+    const char* what;
+    double speed = 250;  // of move 3, a linear move
+    int tool = 1, user_frame = 1;
+    std::vector<std::string> refused_by;
+  };
+  const Case cases[] = {
+      {"5000 mm/s", 5000, 1, 1, {"fanuc-ls", "kuka-krl", "urscript"}},  // ABB: up to 7000
+      {"8000 mm/s", 8000, 1, 1, {"fanuc-ls", "abb-rapid", "kuka-krl", "urscript"}},
+      {"1e12 mm/s (lround overflowed)", 1e12, 1, 1, {"fanuc-ls", "abb-rapid", "kuka-krl", "urscript"}},
+      {"0.04 mm/s (printed as 0)", 0.04, 1, 1, {"fanuc-ls", "abb-rapid", "kuka-krl", "urscript"}},
+      {"tool 0", 250, 0, 1, {"fanuc-ls", "kuka-krl"}},
+      {"tool 17", 250, 17, 1, {"fanuc-ls", "kuka-krl"}},
+      {"user frame 0 (FANUC's world frame)", 250, 1, 0, {"kuka-krl"}},
+      {"user frame 33", 250, 1, 33, {"fanuc-ls", "kuka-krl"}},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.what);
+    Program p = case_study_1_program();
+    REQUIRE(p.moves[2].type == MoveType::linear);
+    p.moves[2].speed = c.speed;
+    p.tool_number = c.tool;
+    p.user_frame_number = c.user_frame;
+    for (const std::string& id : exporter_ids()) {
+      CAPTURE(id);
+      const bool refused = std::find(c.refused_by.begin(), c.refused_by.end(), id) != c.refused_by.end();
+      auto r = exporter_registry().exporter(id)->write(p, fixed_time());
+      CHECK(r.has_value() == !refused);
+      if (refused && !r) {
+        const std::string& e = r.error().message;
+        CHECK((e.find("move 3 ('") == 0 || e.find("tool ") == 0 || e.find("user frame ") == 0));
+        CHECK(e.find(id) != std::string::npos);
+      }
+      if (!refused && r) export_linted(id, p, fixed_time());
+    }
+  }
+  // Inline KUKA frames write no numbers, so tool 0 is no error there.
+  Program p = case_study_1_program();
+  p.tool_number = 0;
+  ExportOptions inline_frames = fixed_time();
+  inline_frames.settings["kuka.frames"] = "inline";
+  CHECK(exporter_registry().exporter("kuka-krl")->write(p, inline_frames).has_value());
 }
 
 TEST_CASE("exporters: circular moves carry their via point in every format") {

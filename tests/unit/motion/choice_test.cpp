@@ -151,7 +151,7 @@ TEST_CASE("make_program: the chosen joints, poses, speeds and zones of every mov
   p.moves[1].speed = 300;
   p.moves[1].zone_mm = 5;
   p.moves[1].comment = "approach";
-  p.moves[0].tool = 2;
+  p.moves[0].tool = p.moves[1].tool = 2;
   Expected<Program> prog = make_program(c.cell, p, c.registry);
   REQUIRE(prog.has_value());
   CHECK(prog->name == "main");
@@ -173,6 +173,14 @@ TEST_CASE("make_program: the chosen joints, poses, speeds and zones of every mov
     Expected<Program> none = make_program(c.cell, bad, c.registry);
     REQUIRE_FALSE(none.has_value());
     CHECK(none.error().message.find("move 1 (to 'far')") != std::string::npos);
+  }
+  SUBCASE("moves with different tools or user frames are not one program") {
+    // Before, every point was written with move 1's numbers.
+    p.moves[1].user_frame = 3;
+    Expected<Program> mixed = make_program(c.cell, p, c.registry);
+    REQUIRE_FALSE(mixed.has_value());
+    CHECK(mixed.error().message.find("move 2 (to 'B') uses tool 2 and user frame 3, move 1 uses tool 2 and user "
+                                     "frame 1") != std::string::npos);
   }
 }
 

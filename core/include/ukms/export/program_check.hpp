@@ -21,4 +21,17 @@ Status check_solutions(const Program& program, double tolerance_mm = 0.01,
 /// FANUC, ABB and KUKA exporters write); `vendor` names the exporter in the error.
 Status check_six_axis_arm(const Program& program, std::string_view vendor);
 
+/// The numbers a controller takes. A file with a number outside them does not load,
+/// or runs other than modelled (a speed rounded to 0, a tool that does not exist).
+struct ControllerRanges {
+  bool numbered_frames = true;  ///< false: tool and user frame are not written as numbers
+  int min_tool = 1, max_tool = 1;
+  int min_user_frame = 0, max_user_frame = 0;
+  double min_linear_mm_s = 0.5, max_linear_mm_s = 1e9;  ///< linear and circular moves
+};
+
+/// Fails when the program's tool or user-frame number, or a linear or circular move's
+/// speed, is outside `ranges`; the error names the move and the vendor's range.
+Status check_controller_ranges(const Program& program, std::string_view vendor, const ControllerRanges& ranges);
+
 }  // namespace ukms
