@@ -217,6 +217,14 @@ TEST_CASE("exporters: bad programs and settings are refused with a message") {
   auto a = exporter_registry().exporter("abb-rapid")->write(good, o);
   REQUIRE_FALSE(a);
   CHECK(a.error().message.find("'maybe' is not one of on, off") != std::string::npos);
+  // A day the month does not have (written as CREATE = DATE 26-02-31 before).
+  ExportOptions date = fixed_time();
+  date.timestamp = "2026-02-29 23:00:00";
+  auto d = exporter_registry().exporter("fanuc-ls")->write(good, date);
+  REQUIRE_FALSE(d);
+  CHECK(d.error().message.find("month 2 of 2026 has 28 days") != std::string::npos);
+  date.timestamp = "2028-02-29 23:00:00";  // a leap year
+  CHECK(exporter_registry().exporter("fanuc-ls")->write(good, date).has_value());
 }
 
 TEST_CASE("exporters: FANUC settings change CONFIG, turns and J3 as documented") {
