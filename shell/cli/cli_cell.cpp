@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "ukms/io/cell_file.hpp"
+#include "ukms/io/opaque_object.hpp"
 
 namespace ukms::cli {
 
@@ -34,9 +35,25 @@ int load_cell(Context& ctx, WorkCell& out) {
 
 int load_cell_robot(Context& ctx, CellRobot& out) {
   if (int rc = load_cell(ctx, out.cell); rc != kExitOk) return rc;
-  auto node = out.cell.robot_node(ctx.args.value("--robot").value_or(""));
+  const std::string wanted = ctx.args.value("--robot").value_or("");
+  auto node = out.cell.robot_node(wanted);
   if (!node) {
-    *ctx.err << ctx.program << ": " << (ctx.args.value("--robot") ? "--robot: " : "") << node.error().message << "\n";
+    // The robot may be there as a placeholder: its plugin is missing (exit 4).
+    std::string kept;
+    bool has_robot = false;
+    for (NodeId id : out.cell.scene.preorder()) {
+      const Object3D& o = out.cell.scene.object(id);
+      has_robot = has_robot || as_robot(o) != nullptr;
+      if (as_opaque(o) && (wanted.empty() || out.cell.scene.name(id) == wanted))
+        kept += (kept.empty() ? "'" : ", '") + out.cell.scene.name(id) + "' (" + std::string(o.type_id()) + ")";
+    }
+    if (!kept.empty() && (!wanted.empty() || !has_robot)) {
+      *ctx.err << ctx.program << ": " << (wanted.empty() ? "" : "--robot: ")
+               << "no robot of a loaded type; kept as placeholders, their types provided by no loaded plugin: "
+               << kept << " (see ukms plugins)\n";
+      return kExitPlugin;
+    }
+    *ctx.err << ctx.program << ": " << (wanted.empty() ? "" : "--robot: ") << node.error().message << "\n";
     return kExitInput;
   }
   out.node = *node;

@@ -217,6 +217,22 @@ TEST_CASE("exit codes and messages") {
   }
 }
 
+TEST_CASE("a robot whose type no loaded plugin provides: exit 4 naming it, not 'no robot'") {
+  const fs::path cell = ukms::test::scratch_dir("cli_kinematics") / "vendor_arm.yaml";
+  std::ofstream(cell) << "ukms: 1\nobjects:\n  - {type: vendor.arm, name: R1, dh: [[0, 0, 0, 0]]}\n";
+  for (const std::string robot : {"", " --robot R1"}) {
+    CAPTURE(robot);
+    const Run r = run_ukms("fk " + cell.string() + robot + " --joints 0");
+    CHECK(r.code == 4);
+    CHECK(r.err.find("kept as placeholders, their types provided by no loaded plugin: 'R1' (vendor.arm)") !=
+          std::string::npos);
+  }
+  std::ofstream(cell) << "ukms: 1\nobjects: []\n";
+  const Run empty = run_ukms("fk " + cell.string() + " --joints 0");
+  CHECK(empty.code == 2);
+  CHECK(empty.err.find("the cell has no robot") != std::string::npos);
+}
+
 TEST_CASE("ik --json on an unreachable target: status, message with the distance, no solutions") {
   const Run r = run_ukms("ik " + kCaseOne + " --pose 3000 0 1100 0 0 0 --json");
   CHECK(r.code == 3);
