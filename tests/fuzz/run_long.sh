@@ -7,9 +7,9 @@
 # BUILD_DIR/logs/corpus-NAME, the seed corpus in the tree is read only; findings to
 # BUILD_DIR/logs/artifacts-NAME/; the log, with libFuzzer's final stats and
 # /usr/bin/time -v (wall time, peak RSS), to BUILD_DIR/logs/fuzz-NAME.log.
-# WORKERS > 1 runs libFuzzer's fork mode (one process per worker, the runs counted
-# over all of them). Run one target at a time on a shared machine, under nice so that
-# interactive work keeps the cores it needs.
+# WORKERS > 1 runs that many fuzzing processes on one corpus (libFuzzer's -jobs), the
+# runs counted over all of them. Run one target at a time on a shared machine, under
+# nice so that interactive work keeps the cores it needs.
 set -e
 build=$(cd "$1" && pwd); name=$2; secs=${3:-0}; workers=${4:-1}
 src=$(cd "$(dirname "$0")" && pwd)
@@ -29,17 +29,32 @@ export ASAN_OPTIONS=detect_leaks=1:malloc_context_size=0:quarantine_size_mb=16
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 date -u +"start %FT%TZ" > "fuzz-$name.log"
 status=0
-# Fork mode passes the flags to every job: with -seed=1 each job would draw the
-# same mutations, so there each job seeds itself (a run is not reproducible anyway,
-# the jobs' timing decides what each one gets).
+# WORKERS > 1: that many independent fuzzing processes (-jobs), each doing its share
+# of the 10 M executions over the whole corpus and picking up what the others add
+# to corpus-NAME; each logs to fuzz-NAME-JOB.log, libFuzzer's main process to
+# fuzz-NAME.log. Not fork mode: its jobs restart every few minutes from a subset of
+# sqrt(N) corpus files and spend their time finding the rest again (an 86 s job of
+# fuzz-cell_yaml logged 361 NEW and 352 REDUCE), at 350 executions/s per core
+# against 550 for a process that keeps the whole corpus. With the flags passed to
+# every job, -seed=1 would give each the same mutations, so there each seeds itself.
 mode="-seed=1"
-[ "$workers" -gt 1 ] && mode="-fork=$workers"
+runs=10000000
+if [ "$workers" -gt 1 ]; then
+  runs=$(( (10000000 + workers - 1) / workers ))
+  mode="-jobs=$workers -workers=$workers"
+fi
 # -entropic=0: over the grown corpus, entropic scheduling's feature-frequency
 # bookkeeping took a third of the time (perf); the mutations are the same.
-/usr/bin/time -v "$build/bin/fuzz-$name" $mode -runs=10000000 -max_total_time="$secs" -max_len=8192 -timeout=10 \
+/usr/bin/time -v "$build/bin/fuzz-$name" $mode -runs=$runs -max_total_time="$secs" -max_len=8192 -timeout=10 \
   -entropic=0 \
   -rss_limit_mb=2048 -detect_leaks=1 -print_final_stats=1 -artifact_prefix="artifacts-$name/" \
   "corpus-$name" "$src/corpus/$name" >> "fuzz-$name.log" 2>&1 || status=$?
+# The jobs' logs (fuzz-JOB.log in this folder) under the target's name.
+if [ "$workers" -gt 1 ]; then
+  for j in $(seq 0 $((workers - 1))); do
+    [ -f "fuzz-$j.log" ] && mv "fuzz-$j.log" "fuzz-$name-$j.log"
+  done
+fi
 echo "exit $status" >> "fuzz-$name.log"
 date -u +"end %FT%TZ" >> "fuzz-$name.log"
 exit $status
