@@ -20,8 +20,10 @@ using io_detail::to_flow;
 
 constexpr int kMaxNesting = 64;  // attachment depth; deeper is a broken or hostile file
 constexpr std::size_t kMaxDataDepth = 512;  // nested lists and maps, anywhere in the file
-// Nodes the data may have once aliases are expanded: this many, plus 4 per byte of the file.
-constexpr std::size_t kAliasNodeAllowance = 1000000;
+// Nodes the data may have once aliases are expanded: this many, plus 4 per byte of the
+// file. A file without aliases has fewer nodes than bytes; 1,000,000 let 280 bytes grow
+// into a 3.3 MB save that took 2.7 s (found by fuzz-cell_yaml as a timeout under ASan).
+constexpr std::size_t kAliasNodeAllowance = 10000;
 
 // Thrown inside the reader only; parse_work_cell turns it into an Error.
 struct ReadError {

@@ -232,7 +232,14 @@ TEST_CASE("errors name file, line, column and field") {
        "ukms: 1\na: &a [x, x, x, x, x, x, x, x, x, x]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
        "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]\nd: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c]\n"
        "e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d, *d]\nf: &f [*e, *e, *e, *e, *e, *e, *e, *e, *e, *e]\n",
-       "the data grows through its aliases past 1000000 nodes"},
+       "the data grows through its aliases past 10000 nodes"},
+      // Found by fuzz-cell_yaml: 470,000 nodes passed the earlier allowance of a million
+      // and saved as 3.3 MB (tests/fuzz/corpus/cell_yaml/alias_amplification.yaml).
+      {"aliases amplifying a small file",
+       "ukms: 1\na: &a [x, N4YAML15ParserExc x, x, x]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a,(*a]\n"
+       "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]\nd: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c]\n"
+       "e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d, *d]\nf: &f [*e, *e, *e, *e, *e, *e, *e, *e, *e, *e]\n",
+       "the data grows through its aliases past 10000 nodes plus 4 per byte of the file"},
       {"beyond a double", "ukms: 1\nobjects:\n  - type: cube\n    name: c\n    width: 1e400\n",
        "test.yaml:5:12: object 'c', field 'width': the number 1e400 is out of range for a double"},
       {"short triple", "ukms: 1\nobjects:\n  - type: cube\n    name: c\n    origin: {xyz: [1, 2]}\n",
