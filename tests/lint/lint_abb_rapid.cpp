@@ -61,6 +61,8 @@ LintResult lint_abb_rapid(const std::vector<ExportedFile>& files, const LintOpti
       auto declare = [&](const std::string& name, const std::string& type) {
         if (!is_identifier(name, 32)) add(r, f.name, ln, "abb.identifier", "'" + name + "' is not a RAPID identifier (letter, then letters, digits, _; at most 32)");
         if (declared.count(lower(name))) add(r, f.name, ln, "abb.identifier", "'" + name + "' is declared twice (names are case-insensitive)");
+        static const std::regex predefined(R"(^(pi|v(5|10|20|30|40|50|60|80|100|150|200|300|400|500|600|800|1000|1500|2000|2500|3000|4000|5000|6000|7000|max)|z(0|1|5|10|15|20|30|40|50|60|80|100|150|200)|fine|tool0|wobj0|load0|base|user)$)", std::regex::icase);
+        if (std::regex_match(name, predefined)) add(r, f.name, ln, "abb.identifier", "'" + name + "' shadows predefined data or a system module");
         declared[lower(name)] = {type, f.name, ln};
         cased[lower(name)] = name;
       };

@@ -32,7 +32,13 @@ const std::vector<std::string> kReserved{
     "READONLY", "RECORD", "RETRY", "RETURN", "STEP", "SYSMODULE", "TEST", "THEN", "TO", "TRAP",
     "TRUE", "TRYNEXT", "UNDO", "VAR", "VIEWONLY", "WHILE", "WITH", "XOR", "main", "tool0",
     "wobj0", "load0", "fine", "robtarget", "jointtarget", "tooldata", "wobjdata", "speeddata",
-    "zonedata", "num", "bool", "string", "pose", "pos", "orient", "confdata"};
+    "zonedata", "num", "bool", "string", "pose", "pos", "orient", "confdata",
+    // Predefined data: a target named z10 would shadow the zonedata the moves use.
+    "pi", "vmax", "v5", "v10", "v20", "v30", "v40", "v50", "v60", "v80", "v100", "v150", "v200", "v300",
+    "v400", "v500", "v600", "v800", "v1000", "v1500", "v2000", "v2500", "v3000", "v4000", "v5000", "v6000",
+    "v7000", "z0", "z1", "z5", "z10", "z15", "z20", "z30", "z40", "z50", "z60", "z80", "z100", "z150", "z200",
+    // System modules of every controller.
+    "BASE", "user"};
 
 struct Settings {
   bool confl_on = true;

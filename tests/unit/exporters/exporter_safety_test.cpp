@@ -46,6 +46,14 @@ TEST_CASE("exporters: names that clash after sanitising are made unique") {
     export_linted(id, p, fixed_time(), &parsed);  // the lint rejects duplicate declarations
     CHECK(parsed.moves.size() == p.moves.size());
   }
+  // RAPID's predefined data and system modules: a target named z10 shadowed the zonedata
+  // its own moves use (the lint refuses such declarations).
+  Program predefined = case_study_1_program();
+  const char* taken[] = {"z10", "v100", "pi", "Fine", "BASE", "user", "vmax", "Z200"};
+  for (std::size_t i = 0; i < predefined.moves.size(); ++i) predefined.moves[i].target_name = taken[i];
+  predefined.name = "user";
+  export_linted("abb-rapid", predefined, fixed_time());
+
   // A split RAPID program's part procedures ("path_1_run") share the namespace with the
   // targets: a target named like one was declared twice.
   Program split = case_study_1_program();
