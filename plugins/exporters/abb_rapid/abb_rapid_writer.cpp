@@ -129,8 +129,10 @@ class Writer {
       steps.push_back(std::move(s));
     }
 
-    // Header lines of a module: MODULE, its data, PROC, ENDPROC, ENDMODULE.
-    const std::size_t fixed_lines = 8 + speeds_.size();
+    // Lines of a module besides its points and moves: MODULE, the comment, the tool,
+    // work object and speed data, the blank line, PROC, two Conf lines, ENDPROC, ENDMODULE.
+    const std::size_t fixed_lines =
+        8 + (tool_ != "tool0" ? 1 : 0) + (wobj_.empty() ? 0 : 1) + speeds_.size();
     std::size_t total = fixed_lines + points_.size();
     for (const Step& s : steps) total += 1 + s.comments.size();
     std::vector<ExportedFile> files;

@@ -97,6 +97,25 @@ TEST_CASE("exporters: long programs split into parts and a main that calls them"
   }
 }
 
+TEST_CASE("abb-rapid: a program written as one module keeps within abb.max_lines, tool and work object counted") {
+  // The count left out the tooldata and wobjdata lines: a module could run 2 lines over.
+  Program p = case_study_1_program();
+  p.flange_T_tool = make_pose(Vector3(0, 0, 150), Matrix3::Identity());
+  p.base_T_user_frame = make_pose(Vector3(600, -200, 50), Matrix3::Identity());
+  for (ProgramMove& m : p.moves) m.base_T_target = forward_kinematics(program_chain(p), m.joints);
+  bool single_seen = false;
+  for (int max_lines = 20; max_lines <= 40; ++max_lines) {
+    CAPTURE(max_lines);
+    ExportOptions o = fixed_time();
+    o.settings["abb.max_lines"] = std::to_string(max_lines);
+    const auto files = export_linted("abb-rapid", p, o);
+    if (files.size() != 1) continue;
+    single_seen = true;
+    CHECK(std::count(files[0].content.begin(), files[0].content.end(), '\n') <= max_lines);
+  }
+  CHECK(single_seen);
+}
+
 TEST_CASE("exporters: tool and user frame, and the poses read back in the user frame") {
   Program p = case_study_1_program();
   p.flange_T_tool = make_pose(Vector3(10, -5, 150), rot_y(deg_to_rad(30)));
