@@ -34,9 +34,11 @@ status=0
 # to corpus-NAME; each logs to fuzz-NAME-JOB.log, libFuzzer's main process to
 # fuzz-NAME.log. Not fork mode: its jobs restart every few minutes from a subset of
 # sqrt(N) corpus files and spend their time finding the rest again (an 86 s job of
-# fuzz-cell_yaml logged 361 NEW and 352 REDUCE), at 350 executions/s per core
-# against 550 for a process that keeps the whole corpus. With the flags passed to
-# every job, -seed=1 would give each the same mutations, so there each seeds itself.
+# fuzz-cell_yaml logged 361 NEW and 352 REDUCE), so inputs that only the whole corpus
+# leads to are seldom reached: two workers found an alias amplification within 30,000
+# executions that 2.27 M fork-mode executions had not. On two cores both modes make
+# about 700 executions/s. With the flags passed to every job, -seed=1 would give each
+# the same mutations, so there each seeds itself.
 mode="-seed=1"
 runs=10000000
 if [ "$workers" -gt 1 ]; then
