@@ -107,12 +107,13 @@ Expected<std::vector<ExportedFile>> write_script(const Program& program, const E
     const std::string c = sanitize_text(m.comment, kCommentForbidden, kCommentLength);
     if (!c.empty()) line("# " + c);
     // Blend radius: no more than a fraction of either adjacent segment, so blends
-    // never overlap; the last move stops.
+    // never overlap; the last move stops. Rounded down to the 0.1 mm printed: rounded
+    // to nearest, two blends at ur.blend_fraction=0.5 overlapped by up to 0.1 mm.
     double r = 0.0;
     if (i + 1 < n && m.zone_mm > 0.0) {
       double limit = (tcp(i + 1) - tcp(i)).norm();
       if (i > 0) limit = std::min(limit, (tcp(i) - tcp(i - 1)).norm());
-      r = std::min(m.zone_mm, st.blend_fraction * limit) / 1000.0;
+      r = std::floor(std::min(m.zone_mm, st.blend_fraction * limit) * 10.0 + 1e-9) / 10000.0;
     }
     const std::string blend = ", r=" + fixed(r, 4) + ")";
     auto target = [&](const Pose& base_T) {

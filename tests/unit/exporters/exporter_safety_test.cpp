@@ -3,6 +3,8 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <regex>
+#include <sstream>
 
 #include "case_study_programs.hpp"
 #include "export_harness.hpp"
@@ -224,6 +226,39 @@ TEST_CASE("exporters: circular moves carry their via point in every format") {
     REQUIRE(parsed.points.count(c.via) == 1);
     CHECK(pose_distance(parsed.points.at(c.via).pose, *m.base_T_via).position_mm < 2e-3);
   }
+}
+
+TEST_CASE("urscript: blends at ur.blend_fraction=0.5 at most touch, as printed") {
+  // Equal segments (J1 steps on a circle) make neighbouring blends each half a
+  // segment, so together exactly one: printed to nearest 0.1 mm, they overlapped.
+  const Program base = case_study_1_program();
+  const JointVector start = base.moves[3].joints;
+  ExportOptions o = fixed_time();
+  o.settings["ur.blend_fraction"] = "0.5";
+  const std::regex radius_re(R"(^\s*move[jlc]\(.*, r=([0-9.]+)\)$)");
+  int blended = 0;
+  for (double step_deg = 0.21; step_deg < 0.6; step_deg += 0.037) {
+    CAPTURE(step_deg);
+    Program p{"Blends", base.robot_name, base.chain};
+    for (int k = 0; k < 6; ++k) {
+      JointVector q = start;
+      q[0] += deg_to_rad(step_deg * k);
+      p.moves.push_back(move_to(p.chain, MoveType::linear, "P" + std::to_string(k), q, 250, 1000));
+    }
+    const auto files = export_linted("urscript", p, o);
+    std::vector<double> r_mm;
+    std::istringstream lines(files.at(0).content);
+    std::smatch m;
+    for (std::string line; std::getline(lines, line);)
+      if (std::regex_match(line, m, radius_re)) r_mm.push_back(std::stod(m[1]) * 1000.0);
+    REQUIRE(r_mm.size() == p.moves.size());
+    for (std::size_t k = 0; k + 1 < r_mm.size(); ++k) {
+      const double segment_mm = (p.moves[k + 1].base_T_target.translation() - p.moves[k].base_T_target.translation()).norm();
+      CHECK(r_mm[k] + r_mm[k + 1] <= segment_mm);
+      if (r_mm[k] > 0.0) ++blended;
+    }
+  }
+  CHECK(blended > 20);
 }
 
 TEST_CASE("exporters: bad programs and settings are refused with a message") {
