@@ -187,3 +187,24 @@ TEST_CASE("circular move: through the via point, on the circle") {
     CHECK(f->message.find("one line") != std::string::npos);
   }
 }
+
+TEST_CASE("trajectory: a step too short for the path's time is lengthened to a million samples") {
+  // Without the cap, a step of 1 ns over a cycle of seconds asked for billions of
+  // samples: memory exhausted instead of an answer.
+  PlanarCell c;
+  c.set_joints_deg(10, 60, -30);
+  c.target("B", planar_pose(300, 450, deg_to_rad(20)));
+  PathOptions options;
+  options.trajectory_step_s = 1e-9;
+  const PathSolution s = c.solve(c.path({{"B", MoveType::linear}}, 250.0), options);
+  REQUIRE(s.complete());
+  REQUIRE(s.cycle_time_s > 0.1);
+  CHECK(s.trajectory_step_s == doctest::Approx(s.cycle_time_s / 1e6));
+  CHECK(s.trajectory.size() >= 1'000'000);
+  CHECK(s.trajectory.size() <= 1'000'002);
+  CHECK(s.trajectory.front().t == 0.0);
+  CHECK(s.trajectory.back().t == doctest::Approx(s.cycle_time_s));
+  bool increasing = true;
+  for (std::size_t k = 1; k < s.trajectory.size(); ++k) increasing = increasing && s.trajectory[k].t > s.trajectory[k - 1].t;
+  CHECK(increasing);
+}
