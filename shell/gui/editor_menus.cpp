@@ -364,25 +364,30 @@ void Editor::unsaved_prompt() {
 }
 
 void Editor::plugins_window() {
-  ImGui::SetNextWindowSize(ImVec2(760, 300), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(980, 440), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Plugins", &show_plugins_)) {
     ImGui::End();
     return;
   }
+  probe_.record_window("plugins.window");
   if (ImGui::BeginTable("##plugins", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_Resizable)) {
-    ImGui::TableSetupColumn("Plugin");
-    ImGui::TableSetupColumn("State");
-    ImGui::TableSetupColumn("Provides");
-    ImGui::TableSetupColumn("Reason");
-    ImGui::TableSetupColumn("File");
+    // The reason is the long text a user reads when a plugin does not load: the widest.
+    ImGui::TableSetupColumn("Plugin", ImGuiTableColumnFlags_WidthStretch, 1.2f);
+    ImGui::TableSetupColumn("State", ImGuiTableColumnFlags_WidthStretch, 0.6f);
+    ImGui::TableSetupColumn("Provides", ImGuiTableColumnFlags_WidthStretch, 1.2f);
+    ImGui::TableSetupColumn("Reason", ImGuiTableColumnFlags_WidthStretch, 3.0f);
+    ImGui::TableSetupColumn("File", ImGuiTableColumnFlags_WidthStretch, 1.0f);
     ImGui::TableHeadersRow();
     for (const PluginRecord& r : registry_.plugins()) {
+      // One row per file (or per built-in registration), named by it for tests.
+      const std::string row = "plugins." + (r.path.empty() ? r.id : r.path.filename().string());
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
       ImGui::Text("%s %s", r.id.empty() ? "?" : r.id.c_str(), r.version.c_str());
       ImGui::TableSetColumnIndex(1);
       const ImVec4 colour = r.state == PluginState::loaded ? ImVec4(0.4f, 0.9f, 0.4f, 1) : ImVec4(1, 0.5f, 0.3f, 1);
       ImGui::TextColored(colour, "%s", std::string(to_string(r.state)).c_str());
+      probe_.record(row + ".state");
       ImGui::TableSetColumnIndex(2);
       std::string provides;
       for (const auto* list : {&r.object_types, &r.solvers, &r.exporters})
@@ -390,6 +395,7 @@ void Editor::plugins_window() {
       ImGui::TextWrapped("%s", provides.c_str());
       ImGui::TableSetColumnIndex(3);
       ImGui::TextWrapped("%s", r.reason.c_str());
+      probe_.record(row + ".reason");
       ImGui::TableSetColumnIndex(4);
       ImGui::TextUnformatted(r.path.empty() ? "(built in)" : r.path.filename().string().c_str());
       if (ImGui::IsItemHovered() && !r.path.empty()) ImGui::SetTooltip("%s", r.path.string().c_str());

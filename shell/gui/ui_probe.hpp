@@ -24,6 +24,11 @@ class UiProbe {
   void record(const std::string& id) {
     rects_[id] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), frame_};
   }
+  /// Records the current window under `id` (where its rows can be seen).
+  void record_window(const std::string& id) {
+    const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    rects_[id] = {at, ImVec2(at.x + size.x, at.y + size.y), frame_};
+  }
   /// The rectangle if the widget was submitted in the current or previous frame.
   std::optional<WidgetRect> find(const std::string& id) const {
     auto it = rects_.find(id);
