@@ -24,6 +24,10 @@ constexpr std::size_t kMaxDataDepth = 512;  // nested lists and maps, anywhere i
 // file. A file without aliases has fewer nodes than bytes; 1,000,000 let 280 bytes grow
 // into a 3.3 MB save that took 2.7 s (found by fuzz-cell_yaml as a timeout under ASan).
 constexpr std::size_t kAliasNodeAllowance = 10000;
+// The same for the bytes of text in the scalars: without aliases they are fewer than
+// the file's. Counting nodes alone let 411 bytes, one long scalar aliased a thousand
+// times in 11,000 nodes, save as 489 KB (found by fuzz-cell_yaml).
+constexpr std::size_t kAliasTextAllowance = 10000;
 
 // Thrown inside the reader only; parse_work_cell turns it into an Error.
 struct ReadError {
@@ -127,16 +131,25 @@ class CellReader {
   // An alias inside the node it names (`a: &p {b: *p}`) makes the data endless, and
   // aliases of aliases multiply it (a billion laughs): both are refused before anything
   // walks the data. Without aliases a file has fewer nodes than bytes.
+  struct ExpansionBudget {
+    std::size_t nodes, text_bytes;
+  };
   void check_finite(const YAML::Node& root, std::size_t text_size) const {
     std::vector<YAML::Node> ancestors;
-    std::size_t budget = kAliasNodeAllowance + 4 * text_size;
+    ExpansionBudget budget{kAliasNodeAllowance + 4 * text_size, kAliasTextAllowance + 4 * text_size};
     check_finite(root, ancestors, budget);
   }
-  void check_finite(const YAML::Node& n, std::vector<YAML::Node>& ancestors, std::size_t& budget) const {
-    if (budget == 0)
+  void check_finite(const YAML::Node& n, std::vector<YAML::Node>& ancestors, ExpansionBudget& budget) const {
+    if (budget.nodes == 0)
       fail(n, "the data grows through its aliases past " + std::to_string(kAliasNodeAllowance) +
                   " nodes plus 4 per byte of the file");
-    --budget;
+    --budget.nodes;
+    if (n.IsScalar()) {
+      if (n.Scalar().size() > budget.text_bytes)
+        fail(n, "the data grows through its aliases past " + std::to_string(kAliasTextAllowance) +
+                    " bytes of text plus 4 per byte of the file");
+      budget.text_bytes -= n.Scalar().size();
+    }
     if (!n.IsSequence() && !n.IsMap()) return;
     for (const YAML::Node& a : ancestors)
       if (a.is(n)) fail(n, "an alias refers to a node that contains it: the data would be endless");

@@ -214,8 +214,8 @@ future_section: [1, 2, 3]
 
 TEST_CASE("errors name file, line, column and field") {
   struct Case {
-    const char* name;
-    const char* yaml;
+    std::string name;
+    std::string yaml;
     const char* expected;  // a part of the message
   };
   const Case cases[] = {
@@ -239,7 +239,13 @@ TEST_CASE("errors name file, line, column and field") {
        "ukms: 1\na: &a [x, N4YAML15ParserExc x, x, x]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a,(*a]\n"
        "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]\nd: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c]\n"
        "e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d, *d]\nf: &f [*e, *e, *e, *e, *e, *e, *e, *e, *e, *e]\n",
-       "the data grows through its aliases past 10000 nodes plus 4 per byte of the file"},
+       "the data grows through its aliases past 10000"},
+      // Found by fuzz-cell_yaml: few nodes, but one long scalar a hundred times (the
+      // fuzzer's had a thousand copies: 411 bytes saved as 489 KB).
+      {"aliases repeating a long text",
+       "ukms: 1\na: &a [x, \"" + std::string(400, 'y') + "\", x]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
+       "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]\n",
+       "test.yaml:2:11: the data grows through its aliases past 10000 bytes of text plus 4 per byte of the file"},
       {"beyond a double", "ukms: 1\nobjects:\n  - type: cube\n    name: c\n    width: 1e400\n",
        "test.yaml:5:12: object 'c', field 'width': the number 1e400 is out of range for a double"},
       {"short triple", "ukms: 1\nobjects:\n  - type: cube\n    name: c\n    origin: {xyz: [1, 2]}\n",
