@@ -24,8 +24,8 @@ constexpr std::size_t kMaxDataDepth = 512;  // nested lists and maps, anywhere i
 // file. A file without aliases has fewer nodes than bytes; 1,000,000 let 280 bytes grow
 // into a 3.3 MB save that took 2.7 s (found by fuzz-cell_yaml as a timeout under ASan).
 constexpr std::size_t kAliasNodeAllowance = 10000;
-// The same for the bytes of text in the scalars: without aliases they are fewer than
-// the file's. Counting nodes alone let 411 bytes, one long scalar aliased a thousand
+// The same for the bytes of text in the scalars and tags: without aliases they are
+// fewer than the file's. Counting nodes alone let 411 bytes, one long scalar aliased a thousand
 // times in 11,000 nodes, save as 489 KB (found by fuzz-cell_yaml).
 constexpr std::size_t kAliasTextAllowance = 10000;
 
@@ -144,12 +144,14 @@ class CellReader {
       fail(n, "the data grows through its aliases past " + std::to_string(kAliasNodeAllowance) +
                   " nodes plus 4 per byte of the file");
     --budget.nodes;
-    if (n.IsScalar()) {
-      if (n.Scalar().size() > budget.text_bytes)
-        fail(n, "the data grows through its aliases past " + std::to_string(kAliasTextAllowance) +
-                    " bytes of text plus 4 per byte of the file");
-      budget.text_bytes -= n.Scalar().size();
-    }
+    // A tag is written with every copy, too (a 400-byte tag did what the long scalar
+    // did); "?" and "!" only say the node has none.
+    const std::string& tag = n.Tag();
+    const std::size_t text = (tag == "?" || tag == "!" ? 0 : tag.size()) + (n.IsScalar() ? n.Scalar().size() : 0);
+    if (text > budget.text_bytes)
+      fail(n, "the data grows through its aliases past " + std::to_string(kAliasTextAllowance) +
+                  " bytes of text plus 4 per byte of the file");
+    budget.text_bytes -= text;
     if (!n.IsSequence() && !n.IsMap()) return;
     for (const YAML::Node& a : ancestors)
       if (a.is(n)) fail(n, "an alias refers to a node that contains it: the data would be endless");

@@ -228,8 +228,9 @@ TEST_CASE("errors name file, line, column and field") {
        "test.yaml:5:12: object 'c', field 'width': expected a number (mm), got 'wide'"},
       {"recursive alias", "ukms: 1\nobjects:\n  - type: vendor.belt\n    name: b\n    profile: &p {h: 2, again: *p}\n",
        "an alias refers to a node that contains it: the data would be endless"},
+      // Empty lists: no text, so the count of nodes is what stops it.
       {"billion laughs",
-       "ukms: 1\na: &a [x, x, x, x, x, x, x, x, x, x]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
+       "ukms: 1\na: &a [[], [], [], [], [], [], [], [], [], []]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
        "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]\nd: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c]\n"
        "e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d, *d]\nf: &f [*e, *e, *e, *e, *e, *e, *e, *e, *e, *e]\n",
        "the data grows through its aliases past 10000 nodes"},
@@ -246,6 +247,10 @@ TEST_CASE("errors name file, line, column and field") {
        "ukms: 1\na: &a [x, \"" + std::string(400, 'y') + "\", x]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
        "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]\n",
        "test.yaml:2:11: the data grows through its aliases past 10000 bytes of text plus 4 per byte of the file"},
+      {"aliases repeating a long tag",
+       "ukms: 1\na: &a [x, !" + std::string(400, 't') + " y, x]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
+       "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]\n",
+       "the data grows through its aliases past 10000 bytes of text plus 4 per byte of the file"},
       {"beyond a double", "ukms: 1\nobjects:\n  - type: cube\n    name: c\n    width: 1e400\n",
        "test.yaml:5:12: object 'c', field 'width': the number 1e400 is out of range for a double"},
       {"short triple", "ukms: 1\nobjects:\n  - type: cube\n    name: c\n    origin: {xyz: [1, 2]}\n",
