@@ -30,10 +30,11 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-s
                     -Wcast-align -Woverloaded-virtual
                     # Designated initializers leave the other fields at their defaults on purpose.
                     -Wno-missing-field-initializers
-                    # GCC 12 false positive in std::string's operator+ (GCC PR 105329).
+                    # GCC 12 false positive in std::string's operator+ (GCC PR 105329);
+                    # clang does not know the option (and -Werror would stop on that).
                     # (-Wnull-dereference is left out: at -O2/-O3 GCC 12 reports it inside
                     # libstdc++'s string and filesystem code, which -Werror cannot live with.)
-                    -Wno-restrict)
+                    $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(UKMS_WERROR)
   add_compile_options(-Werror)
 endif()
