@@ -1,6 +1,9 @@
 #!/bin/sh
 # The long fuzz run of one target (issue 5: at least 10 million executions):
-#   tests/fuzz/run_long.sh BUILD_DIR NAME [MAX_SECONDS] [WORKERS]
+#   tests/fuzz/run_long.sh BUILD_DIR NAME [MAX_SECONDS] [WORKERS] [RUNS]
+# RUNS (10000000 unless told): the executions of this run, over all workers; a
+# campaign that cannot run in one go (a host that stops after a few hours) runs
+# the rest later on the same corpus with RUNS = what is left.
 # BUILD_DIR is a clang build with -DUKMS_BUILD_FUZZ=ON -DUKMS_SANITIZE=address,undefined
 # (see CMakeLists.txt here: every target gets -fsanitize=address,undefined
 # -fno-sanitize-recover=all, so a UBSan finding aborts). New inputs go to
@@ -8,10 +11,15 @@
 # BUILD_DIR/logs/artifacts-NAME/; the log, with libFuzzer's final stats and
 # /usr/bin/time -v (wall time, peak RSS), to BUILD_DIR/logs/fuzz-NAME.log.
 # WORKERS > 1 runs that many fuzzing processes on one corpus (libFuzzer's -jobs), the
-# runs counted over all of them. Run one target at a time on a shared machine, under
-# nice so that interactive work keeps the cores it needs.
+# runs counted over all of them. Run one target at a time on a shared machine. Linux
+# first shares the CPU equally between sessions (autogroups), and nice counts only
+# within one: a fuzzer started with setsid keeps half the CPU against a build in
+# another session, whatever its nice value. Renice a whole group instead: echo 19 >
+# /proc/self/autogroup in the shell that builds leaves the fuzzer the cores, echo 19
+# > /proc/PID/autogroup with a fuzzer's PID gives them to the build.
 set -e
-build=$(cd "$1" && pwd); name=$2; secs=${3:-0}; workers=${4:-1}
+build=$(cd "$1" && pwd); name=$2; secs=${3:-0}; workers=${4:-1}; total=${5:-10000000}
+case $total in '' | *[!0-9]*) echo "run_long.sh: RUNS must be a whole number, not '$total'" >&2; exit 1 ;; esac
 src=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$build/logs/corpus-$name" "$build/logs/artifacts-$name"
 cd "$build/logs"
@@ -40,9 +48,9 @@ status=0
 # about 700 executions/s. With the flags passed to every job, -seed=1 would give each
 # the same mutations, so there each seeds itself.
 mode="-seed=1"
-runs=10000000
+runs=$total
 if [ "$workers" -gt 1 ]; then
-  runs=$(( (10000000 + workers - 1) / workers ))
+  runs=$(( (total + workers - 1) / workers ))
   mode="-jobs=$workers -workers=$workers"
 fi
 # -entropic=0: over the grown corpus, entropic scheduling's feature-frequency
