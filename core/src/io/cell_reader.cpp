@@ -25,8 +25,8 @@ constexpr std::size_t kMaxDataDepth = 512;  // nested lists and maps, anywhere i
 // into a 3.3 MB save that took 2.7 s (found by fuzz-cell_yaml as a timeout under ASan).
 constexpr std::size_t kAliasNodeAllowance = 10000;
 // The same for the bytes of text in the scalars and tags: without aliases they are
-// fewer than the file's. Counting nodes alone let 411 bytes, one long scalar aliased a thousand
-// times in 11,000 nodes, save as 489 KB (found by fuzz-cell_yaml).
+// fewer than the file's. Counting nodes alone let 411 bytes, one long scalar aliased
+// a thousand times in 11,000 nodes, save as 489 KB (found by fuzz-cell_yaml).
 constexpr std::size_t kAliasTextAllowance = 10000;
 
 // Thrown inside the reader only; parse_work_cell turns it into an Error.
@@ -130,7 +130,7 @@ class CellReader {
 
   // An alias inside the node it names (`a: &p {b: *p}`) makes the data endless, and
   // aliases of aliases multiply it (a billion laughs): both are refused before anything
-  // walks the data. Without aliases a file has fewer nodes than bytes.
+  // walks the data. Without aliases a file has fewer nodes, and less text, than bytes.
   struct ExpansionBudget {
     std::size_t nodes, text_bytes;
   };
