@@ -160,7 +160,7 @@ TEST_CASE("tessellation: the automatic segment count grows with the radius, 12 t
   }
 }
 
-TEST_CASE("primitives: segments set the facets; the solids are centred on their origin") {
+TEST_CASE("primitives: segments set the facets, and the solids are centred on their origin") {
   const Mesh cylinder = primitive("cylinder", {{"radius", 50.0}, {"height", 100.0}, {"segments", 10LL}})->tessellate();
   CHECK(cylinder.triangle_count() == 40);
   check_lit_outward(cylinder);
