@@ -4,12 +4,14 @@
 // deletions, duplications, splices), seed printed. Exit 0 when every input
 // returned; a target that finds a problem aborts, which fails the test.
 //
-//   fuzz-replay-<name> [--mutations N] [--seed S] CORPUS_DIR...
+//   fuzz-replay-<name> [--mutations N] [--seed S] CORPUS_DIR_OR_FILE...
 #include <algorithm>
+#include <charconv>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -57,29 +59,56 @@ std::string mutate(std::string s, const std::vector<std::string>& corpus, std::m
   return s;
 }
 
+// A whole decimal number, or nullopt: a typo in an option must not become a crash.
+template <class Int>
+std::optional<Int> parse_count(const std::string& text) {
+  Int value{};
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+// The inputs named by one argument: a corpus folder's files in name order, or one file.
+bool read_inputs(const std::filesystem::path& where, std::vector<std::string>& corpus) {
+  std::error_code ec;
+  std::vector<std::filesystem::path> files;
+  if (std::filesystem::is_directory(where, ec)) {
+    for (const auto& f : std::filesystem::directory_iterator(where, ec))
+      if (f.is_regular_file()) files.push_back(f.path());
+    std::sort(files.begin(), files.end());
+  } else if (std::filesystem::is_regular_file(where, ec)) {
+    files.push_back(where);
+  }
+  if (ec || files.empty()) return false;
+  for (const auto& f : files) {
+    std::ifstream in(f, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in && !in.eof()) return false;
+    corpus.push_back(text.str());
+  }
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  long mutations = 0;
+  std::uint64_t mutations = 0;
   std::uint64_t seed = 1;
   std::vector<std::string> corpus;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--mutations" && i + 1 < argc) {
-      mutations = std::stol(argv[++i]);
-    } else if (a == "--seed" && i + 1 < argc) {
-      seed = std::stoull(argv[++i]);
-    } else {
-      std::vector<std::filesystem::path> files;
-      for (const auto& f : std::filesystem::directory_iterator(a))
-        if (f.is_regular_file()) files.push_back(f.path());
-      std::sort(files.begin(), files.end());
-      for (const auto& f : files) {
-        std::ifstream in(f, std::ios::binary);
-        std::ostringstream text;
-        text << in.rdbuf();
-        corpus.push_back(text.str());
+    if (a == "--mutations" || a == "--seed") {
+      const std::string value = i + 1 < argc ? argv[++i] : "";
+      const auto count = parse_count<std::uint64_t>(value);
+      if (!count) {
+        std::fprintf(stderr, "%s: expected a whole number, got '%s'\n", a.c_str(), value.c_str());
+        return 2;
       }
+      (a == "--mutations" ? mutations : seed) = *count;
+    } else if (!read_inputs(a, corpus)) {
+      std::fprintf(stderr, "%s: not a readable corpus folder or file\n", a.c_str());
+      return 2;
     }
   }
   if (corpus.empty()) {
@@ -88,8 +117,8 @@ int main(int argc, char** argv) {
   }
   for (const std::string& c : corpus) run(c);
   std::mt19937_64 rng(seed);
-  for (long i = 0; i < mutations; ++i) run(mutate(corpus[static_cast<std::size_t>(i) % corpus.size()], corpus, rng));
-  std::printf("replayed %zu corpus files and %ld mutations (seed %llu): no failure\n", corpus.size(), mutations,
-              static_cast<unsigned long long>(seed));
+  for (std::uint64_t i = 0; i < mutations; ++i) run(mutate(corpus[static_cast<std::size_t>(i) % corpus.size()], corpus, rng));
+  std::printf("replayed %zu corpus files and %llu mutations (seed %llu): no failure\n", corpus.size(),
+              static_cast<unsigned long long>(mutations), static_cast<unsigned long long>(seed));
   return 0;
 }
