@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "path_ik_options.hpp"
 #include "ukms/kinematics/forward.hpp"
 
 namespace ukms::detail {
@@ -84,7 +85,8 @@ class Tracker {
           std::vector<TrackedSample> storage)
       : problem_(problem), options_(options), segment_(segment), index_(index) {
     result_.samples = std::move(storage);
-    ik_.mode = IkOptions::Mode::nearest;
+    ik_ = path_ik_options(IkOptions::Mode::nearest);
+    ik_.max_restarts = kTrackingRestarts;
     ik_.verify = false;  // checked here, by the forward pass that also gives the measures
     ik_.stay_on_seed_branch = true;
     ik_.joint_weights = options.joint_weights;
@@ -261,8 +263,7 @@ class Tracker {
     const double at = 0.5 * (from.s + to.s);
     // The continuation may exist but lie outside a joint's range (the solver then
     // offers another turn or branch inside it): that is a joint limit.
-    IkOptions all;
-    all.mode = IkOptions::Mode::all;
+    IkOptions all = path_ik_options(IkOptions::Mode::all);
     all.seed = from.q;
     const IkResult r = problem_.solver->solve(problem_.chain, segment_.pose_at(to.s), all);
     for (const IkSolution& s : r.solutions) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "cartesian_tracker.hpp"
+#include "path_ik_options.hpp"
 #include "path_timing.hpp"
 #include "ukms/kinematics/forward.hpp"
 #include "ukms/motion/solution_choice.hpp"
@@ -247,8 +248,7 @@ class PathRun {
 
     // Arrival: where the tracked motion ends, on the branch it kept.
     const JointVector& end = track.samples.back().q;
-    IkOptions verify;
-    verify.mode = IkOptions::Mode::nearest;
+    IkOptions verify = detail::path_ik_options(IkOptions::Mode::nearest);
     verify.seed = end;
     const IkResult arrival = problem_.solver->solve(problem_.chain, move.base_T_target, verify);
     target.joints = end;
@@ -298,8 +298,7 @@ class PathRun {
     const auto it = std::lower_bound(track.samples.begin(), track.samples.end(), f,
                                      [](const detail::TrackedSample& s, double x) { return s.s < x; });
     const JointVector seed = it == track.samples.end() ? track.samples.back().q : it->q;
-    IkOptions nearest;
-    nearest.mode = IkOptions::Mode::nearest;
+    IkOptions nearest = detail::path_ik_options(IkOptions::Mode::nearest);
     nearest.seed = seed;
     const IkResult r = problem_.solver->solve(problem_.chain, *move.base_T_via, nearest);
     if (r.solutions.empty()) return seed;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "path_ik_options.hpp"
 #include "ukms/kinematics/forward.hpp"
 
 namespace ukms {
@@ -117,8 +118,7 @@ SolutionChoice choose_solution(const IkSolver& solver, const Chain& chain, const
                                const JointVector& reference, bool first_target,
                                const SolutionPin& target_pin, const std::vector<double>& joint_weights) {
   const std::optional<Configuration>& pin = target_pin.configuration;
-  IkOptions options;
-  options.mode = IkOptions::Mode::all;
+  IkOptions options = detail::path_ik_options(IkOptions::Mode::all);
   options.seed = reference;  // also picks each joint's turn nearest the reference
   options.joint_weights = joint_weights;
   const IkResult result = solver.solve(chain, base_T_target, options);
