@@ -27,12 +27,14 @@ ArmPosture arm_posture(const Chain& chain, const JointVector& q) {
   const double reach = horizontal(w).norm();
   const double forward = w.dot(x1);
   p.shoulder_singular = std::abs(forward) <= 1e-6 * std::max(1.0, reach) && reach < 1e-3;
-  p.behind = forward < 0.0;
+  // Exactly singular, either reading is the same pose; a fixed one keeps the flag
+  // from following round-off (two solvers a few ulps apart, an exporter and its lint).
+  p.behind = !p.shoulder_singular && forward < 0.0;
 
   const Vector3 upper = o3 - o2, to_wrist = w - o2;
   const double side = upper.cross(to_wrist).dot(z0.cross(x1));
   p.elbow_singular = std::abs(side) <= 1e-9 * std::max(1.0, upper.norm() * to_wrist.norm());
-  p.elbow_up = side > 0.0;
+  p.elbow_up = p.elbow_singular || side > 0.0;
   return p;
 }
 

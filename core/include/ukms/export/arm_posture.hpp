@@ -18,9 +18,12 @@ struct ArmPosture {
   /// forward direction: sign(((O3 - O2) x (W - O2)) . (z0 x x1)) > 0. Equivalent to
   /// comparing J3 with the angle at which O2, O3 and W are collinear.
   bool elbow_up = true;
-  /// W on the J1 axis (shoulder singularity): `behind` is a guess.
+  /// W on the J1 axis (shoulder singularity): `behind` is then false, whatever the
+  /// round-off (either reading describes the same pose).
   bool shoulder_singular = false;
-  /// O2, O3 and W collinear (elbow singularity): `elbow_up` is a guess.
+  /// O2, O3 and W collinear (elbow singularity): `elbow_up` is then true, likewise.
+  /// Some chains are elbow-singular everywhere (an upper arm along the line to the
+  /// wrist); their posture flags stay fixed.
   bool elbow_singular = false;
 };
 
