@@ -32,10 +32,11 @@ Status check_solutions(const Program& program, double tolerance_mm, double toler
 }
 
 Status check_six_axis_arm(const Program& program, std::string_view vendor) {
-  if (program.chain.dof() == 6 && has_arm_elbow_wrist(program.chain)) return Status::ok();
+  const int dof = program.chain.dof();
+  if (dof == 6 && has_arm_elbow_wrist(program.chain)) return Status::ok();
   return Error{"the " + std::string(vendor) + " exporter writes six-axis arms with six revolute joints; robot '" +
-               program.robot_name + "' has " + std::to_string(program.chain.dof()) + " joints" +
-               (program.chain.dof() >= 6 ? " (not all revolute)" : "")};
+               program.robot_name + "' has " +
+               (dof == 6 ? std::string("a prismatic joint") : std::to_string(dof) + (dof == 1 ? " joint" : " joints"))};
 }
 
 Status check_controller_ranges(const Program& program, std::string_view vendor, const ControllerRanges& ranges) {

@@ -67,9 +67,8 @@ std::string pose_literal(const Pose& p) {
 Expected<std::vector<ExportedFile>> write_script(const Program& program, const ExportOptions& options) {
   auto settings = read_settings(options);
   if (!settings) return settings.error();
-  if (program.chain.dof() != 6)
-    return Error{"the urscript exporter writes six-joint arms; robot '" + program.robot_name + "' has " +
-                 std::to_string(program.chain.dof()) + " joints"};
+  // movej takes six angles in rad: a prismatic joint's mm would be read as rad.
+  if (Status s = check_six_axis_arm(program, "urscript"); !s) return Error{s.message()};
   if (Status s = check_solutions(program); !s) return Error{s.message()};
   // The TCP is set, not numbered; movel's v is m/s with four decimals.
   const ControllerRanges ranges{.numbered_frames = false, .min_linear_mm_s = 0.1, .max_linear_mm_s = 3000};

@@ -289,6 +289,38 @@ TEST_CASE("exporters: bad programs and settings are refused with a message") {
   CHECK(exporter_registry().exporter("fanuc-ls")->write(good, date).has_value());
 }
 
+TEST_CASE("exporters: a robot that is not six revolute joints is refused, saying what it has") {
+  const Program good = case_study_2_program();
+  auto with_rows = [&](std::vector<DhRow> rows) {
+    ChainSpec spec = good.chain.spec();
+    spec.rows = std::move(rows);
+    spec.joint_map.clear();
+    Program p = good;
+    p.chain = *Chain::create(spec);
+    const auto n = p.chain.dof();
+    for (ProgramMove& m : p.moves) {
+      m.joints = JointVector(m.joints.head(n));
+      if (m.via_joints) m.via_joints = JointVector(m.via_joints->head(n));
+    }
+    return p;
+  };
+  std::vector<DhRow> prismatic_j6(good.chain.rows().begin(), good.chain.rows().end());
+  prismatic_j6[5].type = JointType::prismatic;
+  prismatic_j6[5].min = -100;
+  prismatic_j6[5].max = 100;
+  const std::vector<DhRow> one_joint(good.chain.rows().begin(), good.chain.rows().begin() + 1);
+  const std::pair<Program, const char*> cases[] = {{with_rows(prismatic_j6), "has a prismatic joint"},
+                                                   {with_rows(one_joint), "has 1 joint"}};
+  for (const auto& [program, says] : cases)
+    for (const std::string& id : exporter_ids()) {
+      CAPTURE(id);
+      auto r = exporter_registry().exporter(id)->write(program, fixed_time());
+      REQUIRE_FALSE(r);
+      CHECK(r.error().message.find("writes six-axis arms with six revolute joints") != std::string::npos);
+      CHECK(r.error().message.find(says) != std::string::npos);
+    }
+}
+
 TEST_CASE("exporters: FANUC settings change CONFIG, turns and J3 as documented") {
   Program p = case_study_1_program();
   ExportOptions o = fixed_time();
