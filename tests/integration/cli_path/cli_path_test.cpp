@@ -1,8 +1,6 @@
 // ukms path: the command-line contract (DESIGN.md section 5) on the example cells.
 #include <doctest/doctest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -10,27 +8,16 @@
 #include <string>
 
 #include "scratch_dir.hpp"
+#include "shell_command.hpp"
 
 namespace {
 
-struct Run {
-  int code = -1;
-  std::string out;
-};
+using Run = ukms::test::CommandResult;
 
 // Runs ukms with the build's plugins only; stdout captured, stderr dropped.
 Run run_ukms(const std::string& args) {
-  const std::string cmd = std::string(UKMS_CLI) + " path " + args + " --no-default-plugins --plugin-path " +
-                          UKMS_PLUGIN_DIR + " 2>/dev/null";
-  Run r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  REQUIRE(pipe);
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return ukms::test::run_command(std::string(UKMS_CLI) + " path " + args + " --no-default-plugins --plugin-path " +
+                                 UKMS_PLUGIN_DIR + " 2>/dev/null");
 }
 
 const std::string kCell = UKMS_SOURCE_DIR "/examples/case_study_1.yaml";

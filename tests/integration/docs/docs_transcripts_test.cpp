@@ -5,14 +5,12 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 #include "scratch_dir.hpp"
+#include "shell_command.hpp"
 #include "transcript.hpp"
 
 namespace {
@@ -57,14 +55,7 @@ std::string shell_command(const std::string& command, const std::string& tmp) {
 }
 
 std::string run(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  pclose(p);  // the exit code is not part of a transcript
-  return out;
+  return ukms::test::run_command(cmd).out;  // the exit code is not part of a transcript
 }
 
 std::string joined(const std::vector<std::string>& lines) {

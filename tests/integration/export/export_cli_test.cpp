@@ -4,15 +4,13 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 
+#include "shell_command.hpp"
 #include "ukms/io/atomic_file.hpp"
 #include "ukms_lint/lint.hpp"
 
@@ -26,16 +24,8 @@ struct Run {
 };
 
 Run run(const std::string& args) {
-  const std::string cmd = std::string(UKMS_CLI) + " export " + args + " 2>&1";
-  Run r;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const auto r = ukms::test::run_command(std::string(UKMS_CLI) + " export " + args + " 2>&1");
+  return {r.code, r.out};
 }
 
 std::string cell(const char* name) { return std::string(UKMS_SOURCE_DIR) + "/examples/" + name; }
