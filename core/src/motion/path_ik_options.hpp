@@ -11,9 +11,10 @@
 
 namespace ukms::detail {
 
-/// Restarts of one tracking step (nearest mode on the seed's branch). About what the
-/// default 5 ms budget allows an idle machine, so a step that has no continuation
-/// gives up as soon as before.
+/// Restarts of one tracking step (nearest mode on the seed's branch). A step starts
+/// next to its answer, so the search from the seed converges at once where the
+/// motion continues; a few restarts near the seed serve the steps beside a
+/// singularity, and a step with no continuation gives up after them.
 inline constexpr int kTrackingRestarts = 32;
 
 inline IkOptions path_ik_options(IkOptions::Mode mode) {
