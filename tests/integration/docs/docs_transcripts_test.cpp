@@ -6,12 +6,12 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "scratch_dir.hpp"
 #include "shell_command.hpp"
 #include "transcript.hpp"
+#include "ukms/io/atomic_file.hpp"
 
 namespace {
 
@@ -31,13 +31,6 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
   for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
     s.replace(at, from.size(), to);
   return s;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // "ukms SUB REST" as this build runs it: its plugins only, from the tree's root.
@@ -121,7 +114,9 @@ TEST_CASE("every ukms transcript in the documentation prints what it shows") {
   const std::string tmp = ukms::test::scratch_dir("docs").string();
   int checked = 0, in_cli_md = 0;
   for (const fs::path& file : documentation()) {
-    for (const Transcript& t : transcripts_of(read(file))) {
+    const auto text = ukms::read_file(file);
+    REQUIRE_MESSAGE(text.has_value(), file.string());
+    for (const Transcript& t : transcripts_of(*text)) {
       if (!t.run) continue;
       std::vector<std::string> expected;
       for (const auto& l : t.output) expected.push_back(replace_all(l, "/tmp/", tmp + "/"));
