@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <sstream>
 
 #include "scratch_dir.hpp"
 #include "shell_command.hpp"
@@ -16,16 +15,10 @@
 namespace {
 
 namespace fs = std::filesystem;
+using ukms::test::lines_of;
 using ukms::test::output_matches;
 using ukms::test::Transcript;
 using ukms::test::transcripts_of;
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);) out.push_back(l);
-  return out;
-}
 
 std::string replace_all(std::string s, const std::string& from, const std::string& to) {
   for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))

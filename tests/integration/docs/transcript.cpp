@@ -21,10 +21,16 @@ bool is_elision(const std::string& s) {
 
 }  // namespace
 
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(std::move(l));
+  return out;
+}
+
 std::vector<Transcript> transcripts_of(const std::string& markdown) {
-  std::vector<std::string> lines;
-  std::istringstream in(markdown);
-  for (std::string l; std::getline(in, l);) lines.push_back(trim_right(l));
+  std::vector<std::string> lines = lines_of(markdown);
+  for (auto& l : lines) l = trim_right(std::move(l));
 
   std::vector<Transcript> out;
   bool in_block = false, block_run = true;

@@ -23,6 +23,9 @@ struct Transcript {
 
 std::vector<Transcript> transcripts_of(const std::string& markdown);
 
+/// `text` split at '\n', without the line ends (what a terminal shows).
+std::vector<std::string> lines_of(const std::string& text);
+
 /// Whether `actual` is `expected`, "..." lines (indented or not) matching any run of
 /// lines; trailing spaces are ignored on both sides.
 bool output_matches(const std::vector<std::string>& expected, const std::vector<std::string>& actual);
