@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "joint_value_text.hpp"
 #include "path_ik_options.hpp"
 #include "ukms/kinematics/forward.hpp"
 
@@ -15,13 +16,6 @@ constexpr int kBisections = 30;  // 2^-30 of a step: far below any useful precis
 std::string percent(double fraction) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f%%", 100.0 * fraction);
-  return buf;
-}
-
-std::string degrees_or_mm(const Chain& chain, int joint, double value) {
-  char buf[48];
-  if (chain.row(joint).type == JointType::revolute) std::snprintf(buf, sizeof buf, "%.2f deg", rad_to_deg(value));
-  else std::snprintf(buf, sizeof buf, "%.2f mm", value);
   return buf;
 }
 

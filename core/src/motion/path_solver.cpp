@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "cartesian_tracker.hpp"
+#include "corner_check.hpp"
 #include "path_ik_options.hpp"
 #include "path_timing.hpp"
 #include "ukms/kinematics/forward.hpp"
@@ -117,15 +118,20 @@ class PathRun {
                                       [](const Finding& f) { return f.severity == Severity::error; });
       target.reached = !failed;
       motion.executed = running && !failed;
+      const Blend blend = motion.executed ? checked_blend(index, motion) : Blend{};
+      if (blend.leaves_range) {  // the corner into this move cannot run: the robot stops before it
+        target.reached = false;
+        motion.executed = false;
+      }
       if (motion.executed) {
-        if (const double blend = zone_blend(index, motion); blend > 0.0) {
-          clock -= blend;
-          solution_.segments.back().blend_s = blend;
+        if (blend.overlap_s > 0.0) {
+          clock -= blend.overlap_s;
+          solution_.segments.back().blend_s = blend.overlap_s;
           char note[160];
           std::snprintf(note, sizeof note,
                         "; zone %.3g mm: the next move starts %.3f s before the arrival (blended)",
-                        problem_.moves[i - 1].zone_mm, blend);
-          solution_.targets.back().explanation += note;
+                        problem_.moves[i - 1].zone_mm, blend.overlap_s);
+          solution_.targets.back().explanation += note + blend.shortened;
         }
         motion.start_time_s = clock;
         target.start_time_s = clock;
@@ -176,6 +182,34 @@ class PathRun {
       blend = tau;
     }
     return blend;
+  }
+
+  struct Blend {
+    double overlap_s = 0.0;     // how long the move overlaps the one before (0: no blend)
+    bool leaves_range = false;  // the corner takes a joint past its range (a finding says which)
+    std::string shortened;      // the explanation's note when speeds shortened the overlap
+  };
+
+  // zone_blend(), then the corner itself (corner_check.hpp): shortened where joint
+  // speeds would add up past their maxima, refused where a joint leaves its range.
+  Blend checked_blend(int index, const SegmentMotion& next) {
+    Blend out;
+    const double wanted = zone_blend(index, next);
+    if (wanted <= 0.0) return out;
+    detail::CornerCheck corner = detail::check_corner(problem_, solution_.segments.back(), next, wanted, index);
+    if (corner.limit) {
+      solution_.findings.push_back(std::move(*corner.limit));
+      out.leaves_range = true;
+      return out;
+    }
+    out.overlap_s = corner.blend_s;
+    if (corner.blend_s < wanted) {
+      char note[160];
+      std::snprintf(note, sizeof note, ", %.3f s rather than %.3f s so that no joint exceeds its maximum speed",
+                    corner.blend_s, wanted);
+      out.shortened = note;
+    }
+    return out;
   }
 
   void solve_move(int index, const JointVector& from, TargetSolution& target, SegmentMotion& motion) {

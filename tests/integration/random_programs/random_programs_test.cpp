@@ -1,6 +1,7 @@
 // Random runnable programs end to end (random_program.hpp), through the commands a
-// user runs: `ukms path` exits 0 or 3 with valid JSON (so no NaN), and a path of
-// joint moves only always runs; each format's export either refuses with a message
+// user runs: `ukms path` exits 0 or 3 with valid JSON (so no NaN), a path of joint
+// moves only always runs, and its trajectory keeps every joint within its range and
+// maximum speed; each format's export either refuses with a message
 // and writes nothing, or writes files that pass the strict lint with configuration
 // data recomputed from the robot's chain; `ukms ik` (a fixed number of searches)
 // finds every target, each solution's forward kinematics on the target; `ukms render`
@@ -11,6 +12,7 @@
 // instead of the default, for a longer sweep by hand.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -57,11 +59,38 @@ bool has_non_number(const std::string& text) {
   return std::regex_search(text, kNonNumber);
 }
 
-const ukms::Chain& chain_of(const ukms::WorkCell& cell) {
+const ukms::Robot& robot_of(const ukms::WorkCell& cell) {
   for (ukms::NodeId n : cell.scene.preorder())
-    if (const ukms::Robot* r = ukms::as_robot(cell.scene.object(n))) return r->chain();
+    if (const ukms::Robot* r = ukms::as_robot(cell.scene.object(n))) return *r;
   FAIL("the cell has no robot");
   throw;  // not reached: FAIL throws
+}
+
+// The trajectory `ukms path --trajectory` prints (joints in deg or mm): every joint
+// within its range and, between samples, within its maximum speed (zones included:
+// their overlapping motions add up).
+void check_trajectory(const json& trajectory, const ukms::Robot& robot) {
+  const ukms::Chain& chain = robot.chain();
+  const ukms::JointVector max_speed = robot.max_speed();
+  double fastest = 0.0, furthest_out = 0.0;
+  ukms::JointVector before;
+  double before_t = 0.0;
+  for (const json& sample : trajectory["samples"]) {
+    ukms::JointVector q(chain.dof());
+    for (int j = 0; j < chain.dof(); ++j) {
+      const double v = sample["joints"][static_cast<std::size_t>(j)].get<double>();
+      q[j] = chain.row(j).type == ukms::JointType::prismatic ? v : ukms::deg_to_rad(v);
+      furthest_out = std::max({furthest_out, chain.row(j).min - q[j], q[j] - chain.row(j).max});
+    }
+    const double t = sample["t"].get<double>();
+    if (before.size() > 0 && t > before_t)
+      for (int j = 0; j < chain.dof(); ++j)
+        fastest = std::max(fastest, std::abs(q[j] - before[j]) / (t - before_t) / max_speed[j]);
+    before = q;
+    before_t = t;
+  }
+  CHECK_MESSAGE(fastest <= 1.0 + 2e-3, "a joint runs at " << fastest << " of its maximum speed");
+  CHECK_MESSAGE(furthest_out <= 1e-6, "a joint leaves its range by " << furthest_out);
 }
 
 struct Tally {
@@ -163,16 +192,18 @@ void check_programs(bool gpf, std::uint64_t seed, int default_count) {
     REQUIRE(ukms::write_file_atomically(cell_file, program.yaml));
     auto cell = ukms::parse_work_cell(program.yaml, cell_file.string(), ukms::test::built_plugins());
     REQUIRE_MESSAGE(cell.has_value(), (cell ? "" : cell.error().message));
-    const ukms::Chain& chain = chain_of(*cell);
+    const ukms::Robot& robot = robot_of(*cell);
+    const ukms::Chain& chain = robot.chain();
     ++tally.programs;
 
-    const Run path = ukms_cli("path", quoted(cell_file) + " --json", dir);
+    const Run path = ukms_cli("path", quoted(cell_file) + " --json --trajectory 0.002", dir);
     CHECK_MESSAGE((path.code == 0 || path.code == 3), path.err);
     const json j = json::parse(path.out, nullptr, /*allow_exceptions=*/false);
     REQUIRE_MESSAGE(!j.is_discarded(), path.out);
     REQUIRE(j["paths"].size() == 1);
     CHECK(j["paths"][0]["complete"].get<bool>() == (path.code == 0));
     if (program.joint_moves_only) CHECK_MESSAGE(path.code == 0, path.out);
+    check_trajectory(j["paths"][0]["trajectory"], robot);
     if (path.code == 0) {
       ++tally.ran;
       check_exports(cell_file, dir, program, chain, /*cartesian=*/i % 2 == 1, tally);

@@ -30,8 +30,11 @@
 // braking and the next one's start; the two motions add up in joint space meanwhile, so
 // the robot rounds the corner without stopping and the joints keep about their speeds.
 // Any pair of joint, linear and circular moves blends: a linear move is straight
-// outside the zones at its ends. The findings of the tracked moves (singularities,
-// limits) are those of the programmed paths; the blended corner itself is not tracked.
+// outside the zones at its ends. The blended corner is checked on its own
+// (core/src/motion/corner_check.hpp): the overlap is shortened where the joint speeds
+// would add up past a joint's maximum, and a joint that the corner takes past its
+// range stops the path before the next move (joint_limit, an error). The corner is a
+// joint-space blend, so a singularity inside it is not a finding.
 
 #include <vector>
 
