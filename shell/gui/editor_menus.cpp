@@ -383,7 +383,10 @@ void Editor::plugins_window() {
       const std::string row = "plugins." + (r.path.empty() ? r.id : r.path.filename().string());
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
-      ImGui::Text("%s %s", r.id.empty() ? "?" : r.id.c_str(), r.version.c_str());
+      if (r.id.empty())
+        ImGui::TextDisabled("(no id)");  // a file rejected before it could say who it is
+      else
+        ImGui::Text("%s %s", r.id.c_str(), r.version.c_str());
       ImGui::TableSetColumnIndex(1);
       const ImVec4 colour = r.state == PluginState::loaded ? ImVec4(0.4f, 0.9f, 0.4f, 1) : ImVec4(1, 0.5f, 0.3f, 1);
       ImGui::TextColored(colour, "%s", std::string(to_string(r.state)).c_str());
