@@ -127,11 +127,11 @@ class PathRun {
         if (blend.overlap_s > 0.0) {
           clock -= blend.overlap_s;
           solution_.segments.back().blend_s = blend.overlap_s;
-          char note[160];
+          char note[256];
           std::snprintf(note, sizeof note,
-                        "; zone %.3g mm: the next move starts %.3f s before the arrival (blended)",
-                        problem_.moves[i - 1].zone_mm, blend.overlap_s);
-          solution_.targets.back().explanation += note + blend.shortened;
+                        "; zone %.3g mm: the next move starts %.3f s before the arrival (blended%s)",
+                        problem_.moves[i - 1].zone_mm, blend.overlap_s, blend.shortened.c_str());
+          solution_.targets.back().explanation += note;
         }
         motion.start_time_s = clock;
         target.start_time_s = clock;
@@ -187,7 +187,7 @@ class PathRun {
   struct Blend {
     double overlap_s = 0.0;     // how long the move overlaps the one before (0: no blend)
     bool leaves_range = false;  // the corner takes a joint past its range (a finding says which)
-    std::string shortened;      // the explanation's note when speeds shortened the overlap
+    std::string shortened;      // ", shortened from ..." when speeds shortened the overlap
   };
 
   // zone_blend(), then the corner itself (corner_check.hpp): shortened where joint
@@ -205,8 +205,7 @@ class PathRun {
     out.overlap_s = corner.blend_s;
     if (corner.blend_s < wanted) {
       char note[160];
-      std::snprintf(note, sizeof note, ", %.3f s rather than %.3f s so that no joint exceeds its maximum speed",
-                    corner.blend_s, wanted);
+      std::snprintf(note, sizeof note, ", shortened from %.3f s so that no joint exceeds its maximum speed", wanted);
       out.shortened = note;
     }
     return out;
