@@ -1,5 +1,6 @@
 #include "corner_check.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
