@@ -15,6 +15,7 @@ constexpr int kShortenings = 64;    // overlaps tried: blend_s * k / 64, k = 64 
 // Finite differences of the tracked samples' interpolation wobble a little around the
 // exact speed; a corner is too fast only beyond that.
 constexpr double kSpeedTolerance = 1e-3;
+constexpr double kLimitTolerance = 1e-9;  // rad or mm, as the tracked moves are judged
 
 bool within_max_speed(const PathProblem& problem, const SegmentMotion& into, const SegmentMotion& next,
                       double blend_s) {
@@ -31,13 +32,13 @@ bool within_max_speed(const PathProblem& problem, const SegmentMotion& into, con
 
 std::optional<Finding> limit_finding(const PathProblem& problem, const SegmentMotion& into, const SegmentMotion& next,
                                      double blend_s, int next_index) {
-  // The joint that goes furthest past its range, and where.
+  // The joint that goes furthest past its range (beyond the tolerance of
+  // Chain::first_joint_outside_limits), and where.
   int worst_joint = -1;
-  double worst_excess = 0.0, worst_value = 0.0, worst_tau = 0.0;
+  double worst_excess = kLimitTolerance, worst_value = 0.0, worst_tau = 0.0;
   for (int k = 0; k <= kLimitSamples; ++k) {
     const double tau = blend_s * k / kLimitSamples;
     const JointVector q = corner_joints_at(into, next, blend_s, tau);
-    if (problem.chain.first_joint_outside_limits(q) < 0) continue;
     for (int j = 0; j < q.size(); ++j) {
       const DhRow& row = problem.chain.row(j);
       const double excess = std::max(row.min - q[j], q[j] - row.max);
