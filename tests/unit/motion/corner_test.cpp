@@ -13,10 +13,8 @@ namespace {
 
 // The planar arm with the elbow's upper limit at `elbow_max` (rad).
 Chain arm_with_elbow_max(double elbow_max) {
-  ChainSpec s;
-  s.rows = {{JointType::revolute, 0, 0, kL1, 0, -kPi, kPi},
-            {JointType::revolute, 0, 0, kL2, 0, -kPi, elbow_max},
-            {JointType::revolute, 0, 0, kL3, 0, -kPi, kPi}};
+  ChainSpec s = planar_chain_spec();
+  s.rows[1].max = elbow_max;
   return *Chain::create(s);
 }
 

@@ -16,12 +16,17 @@ namespace ukms::test {
 inline constexpr double kL1 = 500.0, kL2 = 300.0, kL3 = 100.0;
 
 /// Links of 500, 300 and 100 mm turning about z; the tool is the end of link 3.
-inline Chain planar_chain(double q1_min = -kPi, double q1_max = kPi) {
+/// Every joint turns from -180 to 180 deg unless a test narrows one.
+inline ChainSpec planar_chain_spec(double q1_min = -kPi, double q1_max = kPi) {
   ChainSpec s;
   s.rows = {{JointType::revolute, 0, 0, kL1, 0, q1_min, q1_max},
             {JointType::revolute, 0, 0, kL2, 0, -kPi, kPi},
             {JointType::revolute, 0, 0, kL3, 0, -kPi, kPi}};
-  return *Chain::create(s);
+  return s;
+}
+
+inline Chain planar_chain(double q1_min = -kPi, double q1_max = kPi) {
+  return *Chain::create(planar_chain_spec(q1_min, q1_max));
 }
 
 /// The two elbow solutions of a planar pose (z = 0, rotation about z only).
