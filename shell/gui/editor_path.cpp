@@ -1,7 +1,9 @@
 // The path panel (thesis 4.2.6, 5.3.4): the targets of a path, reordered, renamed,
-// deleted, with move type and speed; the simulation with play, pause, step, speed
-// and progress; the path module's findings, listed here and marked in the view.
+// deleted, with move type, via point, speed and zone; the simulation with play,
+// pause, step, speed and progress; the path module's findings, listed here and
+// marked in the view.
 #include <algorithm>
+#include <cmath>
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -9,8 +11,30 @@
 #include "gui/editor.hpp"
 #include "ukms/io/cell_path.hpp"
 #include "ukms/scene/robot.hpp"
+#include "ukms/scene/target_point.hpp"
 
 namespace ukms::gui {
+namespace {
+
+// The target points a circular move can pass through: every one but its own target.
+std::vector<std::string> via_candidates(const Scene& scene, const std::string& target) {
+  std::vector<std::string> names;
+  for (NodeId n : scene.preorder())
+    if (scene.object(n).type_id() == TargetPoint::kTypeId && scene.name(n) != target) names.push_back(scene.name(n));
+  return names;
+}
+
+// A move made circular gets a via point at once (a circular move without one cannot
+// be saved or solved): the first target point that is neither its start nor its end.
+// Empty when the cell has no such point.
+std::string first_via(const Scene& scene, const Path& path, std::size_t move) {
+  const std::string& start = move > 0 ? path.moves[move - 1].target : std::string();
+  for (const std::string& name : via_candidates(scene, path.moves[move].target))
+    if (name != start) return name;
+  return {};
+}
+
+}  // namespace
 
 void Editor::solve_current_path() {
   simulation_.solution.reset();
@@ -73,7 +97,7 @@ void Editor::advance_simulation(double dt) {
 void Editor::path_window() {
   // Along the bottom of the work area: the robot and the pendant stay in view.
   ImGui::SetNextWindowPos(ImVec2(318, std::max(80.0f, display_.y - 400)), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(std::clamp(display_.x - 760.0f, 300.0f, 520.0f), 370), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(std::clamp(display_.x - 760.0f, 300.0f, 600.0f), 370), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Path and simulation", &show_paths_)) {
     ImGui::End();
     return;
@@ -101,16 +125,20 @@ void Editor::path_window() {
 
   std::optional<std::size_t> move_up, move_down, remove;
   bool edited = false;
-  // Tall enough for eight moves without scrolling; longer paths scroll.
+  // Tall enough for eight lines without scrolling (a circular move takes two, its
+  // via point under its target); longer paths scroll.
   const float row_height = ImGui::GetFrameHeightWithSpacing();
-  const float table_height = row_height * (float(std::min<std::size_t>(path->moves.size(), 8)) + 1.4f);
-  if (ImGui::BeginTable("##moves", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY,
+  std::size_t lines = 0;
+  for (const PathMove& m : path->moves) lines += m.type == MoveType::circular ? 2 : 1;
+  const float table_height = row_height * (float(std::min<std::size_t>(lines, 8)) + 1.4f);
+  if (ImGui::BeginTable("##moves", 6, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY,
                         ImVec2(0, table_height))) {
     ImGui::TableSetupScrollFreeze(0, 1);
     ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, 22);
     ImGui::TableSetupColumn("target");
     ImGui::TableSetupColumn("move", ImGuiTableColumnFlags_WidthFixed, 90);
     ImGui::TableSetupColumn("speed", ImGuiTableColumnFlags_WidthFixed, 90);
+    ImGui::TableSetupColumn("zone", ImGuiTableColumnFlags_WidthFixed, 70);
     ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthFixed, 86);
     ImGui::TableHeadersRow();
     for (std::size_t i = 0; i < path->moves.size(); ++i) {
@@ -143,17 +171,46 @@ void Editor::path_window() {
         }
       }
       if (!cell.scene.find(m.target)) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "missing target");
+      if (m.type == MoveType::circular) {
+        // The arc runs from the previous target through the via point to this one.
+        ImGui::SetNextItemWidth(-1);
+        const bool via_open = ImGui::BeginCombo("##via", ("via " + m.via).c_str());
+        probe_.record(id + ".via");
+        if (via_open) {
+          for (const std::string& candidate : via_candidates(cell.scene, m.target)) {
+            if (ImGui::Selectable(candidate.c_str(), candidate == m.via) && candidate != m.via) {
+              document_.checkpoint("Via point of " + m.target);
+              m.via = candidate;
+              edited = true;
+            }
+            probe_.record(id + ".via." + candidate);
+          }
+          ImGui::EndCombo();
+        }
+        if (!cell.scene.find(m.via)) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "missing via point");
+      }
       ImGui::TableSetColumnIndex(2);
       ImGui::SetNextItemWidth(-1);
       const bool type_open = ImGui::BeginCombo("##type", std::string(to_string(m.type)).c_str());
       probe_.record(id + ".type");
       if (type_open) {
         for (MoveType t : {MoveType::joint, MoveType::linear, MoveType::circular}) {
-          if (ImGui::Selectable(std::string(to_string(t)).c_str(), t == m.type) && t != m.type) {
+          // Circular keeps a via point the move already names (files may give one to
+          // any move); other types drop it.
+          const std::string via = t != MoveType::circular ? std::string()
+                                  : !m.via.empty()            ? m.via
+                                                              : first_via(cell.scene, *path, i);
+          const bool possible = t != MoveType::circular || !via.empty();
+          if (ImGui::Selectable(std::string(to_string(t)).c_str(), t == m.type,
+                                possible ? 0 : ImGuiSelectableFlags_Disabled) &&
+              t != m.type) {
             document_.checkpoint("Move type of " + m.target);
             m.type = t;
+            m.via = via;
             edited = true;
           }
+          if (!possible && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+            ImGui::SetTooltip("A circular move passes through a third target point: teach one first");
           probe_.record(id + ".type." + std::string(to_string(t)));
         }
         ImGui::EndCombo();
@@ -164,12 +221,24 @@ void Editor::path_window() {
       const bool speed_changed = ImGui::InputDouble(m.type == MoveType::joint ? "##pct" : "##mms", &speed, 0, 0,
                                                     m.type == MoveType::joint ? "%.0f %%" : "%.0f mm/s");
       probe_.record(id + ".speed");
-      if (speed_changed && speed > 0) {
+      if (speed_changed && speed > 0 && std::isfinite(speed)) {
         begin_edit("Speed of " + m.target);
         m.speed = speed;
         edited = true;
       }
       ImGui::TableSetColumnIndex(4);
+      ImGui::SetNextItemWidth(-1);
+      double zone = m.zone_mm;
+      const bool zone_changed = ImGui::InputDouble("##zone", &zone, 0, 0, m.zone_mm > 0 ? "%g mm" : "fine");
+      probe_.record(id + ".zone");
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Blend radius (mm): the robot rounds the target within it; 0 is a fine point (it stops)");
+      if (zone_changed && zone >= 0 && std::isfinite(zone)) {
+        begin_edit("Zone of " + m.target);
+        m.zone_mm = zone;
+        edited = true;
+      }
+      ImGui::TableSetColumnIndex(5);
       if (ImGui::ArrowButton("##up", ImGuiDir_Up)) move_up = i;
       probe_.record(id + ".up");
       ImGui::SameLine();

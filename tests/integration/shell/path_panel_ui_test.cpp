@@ -1,6 +1,6 @@
 // Robot > Path and Simulation (thesis 4.2.6, 5.3.4), driven headless with synthetic
-// input: reorder, rename, delete targets, change move type and speed, save; play,
-// pause, step, stop the simulation and read the findings it lists.
+// input: reorder, rename, delete targets, change move type, via point, speed and
+// zone, save; play, pause, step, stop the simulation and read the findings it lists.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -113,6 +113,74 @@ TEST_CASE("path panel: reorder, rename, delete, move type and speed reach the sa
   REQUIRE(shell.click("menu.edit.undo"));
   CHECK(targets_of(the_path(editor)).size() == 7);
   CHECK(targets_of(the_path(editor)).back() == "Home");
+}
+
+TEST_CASE("path panel: zones and a circular move's via point reach the saved file and the simulation") {
+  const fs::path file = test::case_study_one_file("path_zones.yaml");
+  auto owned = shell_with_paths_open(file);
+  gui::HeadlessShell& shell = *owned;
+  gui::Editor& editor = shell.editor();
+  // As the example has them: P2 to P5 blended (10 mm), P6 fine.
+  REQUIRE(the_path(editor).moves[1].zone_mm == 10);
+  REQUIRE(the_path(editor).moves[5].zone_mm == 0);
+  REQUIRE(shell.click("sim.play"));
+  REQUIRE(editor.simulation().solution.has_value());
+  REQUIRE(editor.simulation().solution->segments[1].blend_s > 0);
+  REQUIRE(shell.click("sim.stop"));
+
+  // P2 fine, P6 blended; a negative zone is not taken.
+  REQUIRE(shell.type_into("path.move.2.zone", "0"));
+  REQUIRE(shell.type_into("path.move.6.zone", "5"));
+  REQUIRE(shell.type_into("path.move.3.zone", "-3"));
+  CHECK(the_path(editor).moves[1].zone_mm == 0);
+  CHECK(the_path(editor).moves[5].zone_mm == doctest::Approx(5));
+  CHECK(the_path(editor).moves[2].zone_mm == 10);
+
+  // A linear move has no via point. The move to Home made circular gets one at once
+  // (a circular move cannot be saved without it): the first target point that is
+  // neither its start (P6) nor its end. The list offers the other target points.
+  CHECK_FALSE(editor.probe().find("path.move.3.via").has_value());
+  REQUIRE(shell.click("path.move.7.type"));
+  REQUIRE(shell.click("path.move.7.type.circular"));
+  CHECK(the_path(editor).moves[6].type == MoveType::circular);
+  CHECK(the_path(editor).moves[6].via == "P1");
+  REQUIRE(shell.click("path.move.7.via"));
+  CHECK(editor.probe().find("path.move.7.via.P6").has_value());
+  CHECK_FALSE(editor.probe().find("path.move.7.via.Home").has_value());
+  REQUIRE(shell.click("path.move.7.via.P3"));
+  CHECK(the_path(editor).moves[6].via == "P3");
+
+  // The simulation solves the path as edited: no blend at P2 any more.
+  REQUIRE(shell.click("sim.play"));
+  REQUIRE(editor.simulation().solution.has_value());
+  CHECK(editor.simulation().solution->segments[1].blend_s == 0);
+  REQUIRE(shell.click("sim.stop"));
+
+  REQUIRE(shell.click("menu.file"));
+  REQUIRE(shell.click("menu.file.save"));
+  auto saved = load_work_cell(file, test::built_plugins());
+  REQUIRE_MESSAGE(saved, (saved ? "" : saved.error().message));
+  const Path* path = saved->find_path("cube edge");
+  REQUIRE(path != nullptr);
+  CHECK(path->moves[1].zone_mm == 0);
+  CHECK(path->moves[2].zone_mm == 10);
+  CHECK(path->moves[5].zone_mm == doctest::Approx(5));
+  CHECK(path->moves[6].type == MoveType::circular);
+  CHECK(path->moves[6].via == "P3");
+
+  // Undo takes back the via point, then the move type; made joint again, the move
+  // drops its via point.
+  REQUIRE(shell.click("menu.edit"));
+  REQUIRE(shell.click("menu.edit.undo"));
+  CHECK(the_path(editor).moves[6].via == "P1");
+  REQUIRE(shell.click("menu.edit"));
+  REQUIRE(shell.click("menu.edit.undo"));
+  CHECK(the_path(editor).moves[6].type == MoveType::joint);
+  REQUIRE(shell.click("path.move.2.type"));
+  REQUIRE(shell.click("path.move.2.type.circular"));
+  REQUIRE(shell.click("path.move.2.type"));
+  REQUIRE(shell.click("path.move.2.type.linear"));
+  CHECK(the_path(editor).moves[1].via.empty());
 }
 
 TEST_CASE("simulation: step and play move the robot along the solved trajectory, pause holds, stop restores") {
