@@ -154,14 +154,25 @@ Status Editor::add_object(const std::string& type_id) {
 void Editor::delete_selection() {
   auto node = selected_node();
   if (!node) return;
+  stop_simulation();  // before the checkpoint: undo brings back the robot as it was
   document_.checkpoint("Delete " + selected_);
   const std::string name = selected_;
-  if (Status s = document_.cell().scene.remove(*node); !s) {
-    set_status(s.message());
+  auto removed = document_.cell().remove_node(*node);
+  if (!removed) {
+    set_status(removed.error().message);
     return;
   }
+  simulation_.solution.reset();
   selected_.clear();
-  set_status("Deleted " + name);
+  // The moves and paths that named it go too (a file naming a missing object does
+  // not load); say so, since Undo brings them back.
+  std::string with;
+  auto count = [&with](std::size_t n, const char* what) {
+    if (n > 0) with += " and " + std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+  };
+  count(removed->moves, "move");
+  count(removed->paths, "path");
+  set_status("Deleted " + name + with + (with.empty() ? "" : " that used it (Undo brings them back)"));
 }
 
 void Editor::open_pendant() {

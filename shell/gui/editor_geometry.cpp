@@ -69,20 +69,9 @@ void Editor::property_editor(NodeId node) {
   std::string name = node_name;
   if (ImGui::InputText("Name", &name, ImGuiInputTextFlags_EnterReturnsTrue) && name != node_name && !name.empty()) {
     document_.checkpoint("Rename " + node_name);
-    if (Status s = scene.rename(node, name); !s) {
+    if (Status s = document_.cell().rename_node(node, name); !s) {
       set_status(s.message());
     } else {
-      for (Path& p : document_.cell().paths) {
-        for (PathMove& m : p.moves) {
-          if (m.target == node_name) m.target = name;
-          if (m.via == node_name) m.via = name;
-        }
-        if (p.robot == node_name) p.robot = name;
-      }
-      if (auto it = document_.cell().solver_choice.find(node_name); it != document_.cell().solver_choice.end()) {
-        document_.cell().solver_choice[name] = it->second;
-        document_.cell().solver_choice.erase(it);
-      }
       if (pendant_.robot == node_name) pendant_.robot = name;
       selected_ = name;
     }

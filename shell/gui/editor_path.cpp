@@ -158,15 +158,10 @@ void Editor::path_window() {
         if (auto node = cell.scene.find(m.target)) {
           document_.checkpoint("Rename " + m.target);
           const std::string old = m.target;
-          if (Status s = cell.scene.rename(*node, name); !s) {
+          if (Status s = cell.rename_node(*node, name); !s) {
             set_status(s.message());
-          } else {
-            for (Path& p : cell.paths)
-              for (PathMove& other : p.moves) {
-                if (other.target == old) other.target = name;
-                if (other.via == old) other.via = name;
-              }
-            if (selected_ == old) selected_ = name;
+          } else if (selected_ == old) {
+            selected_ = name;
           }
         }
       }
@@ -254,17 +249,17 @@ void Editor::path_window() {
   }
   if (move_up && *move_up > 0) {
     document_.checkpoint("Reorder " + current_path_);
-    std::swap(path->moves[*move_up], path->moves[*move_up - 1]);
+    cell.swap_moves(*path, *move_up, *move_up - 1);
     edited = true;
   }
   if (move_down && *move_down + 1 < path->moves.size()) {
     document_.checkpoint("Reorder " + current_path_);
-    std::swap(path->moves[*move_down], path->moves[*move_down + 1]);
+    cell.swap_moves(*path, *move_down, *move_down + 1);
     edited = true;
   }
   if (remove) {
     document_.checkpoint("Remove " + path->moves[*remove].target + " from " + current_path_);
-    path->moves.erase(path->moves.begin() + std::ptrdiff_t(*remove));
+    cell.erase_move(*path, *remove);
     edited = true;
   }
   if (edited) {

@@ -183,6 +183,32 @@ TEST_CASE("path panel: zones and a circular move's via point reach the saved fil
   CHECK(the_path(editor).moves[1].via.empty());
 }
 
+TEST_CASE("path panel: deleting a target point takes its moves with it, so the cell still saves to a file that loads") {
+  const fs::path file = test::case_study_one_file("delete_target.yaml");
+  auto owned = shell_with_paths_open(file);
+  gui::HeadlessShell& shell = *owned;
+  gui::Editor& editor = shell.editor();
+  editor.select("P3");
+  REQUIRE(shell.frames(1));
+  REQUIRE(shell.click("toolbar.delete"));
+  CHECK(editor.status_message() == "Deleted P3 and 1 move that used it (Undo brings them back)");
+  using Names = std::vector<std::string>;
+  CHECK(targets_of(the_path(editor)) == Names{"P1", "P2", "P4", "P5", "P6", "Home"});
+  REQUIRE(shell.frames(2));
+  CHECK_FALSE(editor.probe().find("path.move.7.name").has_value());
+
+  REQUIRE(shell.click("menu.file"));
+  REQUIRE(shell.click("menu.file.save"));
+  auto saved = load_work_cell(file, test::built_plugins());
+  REQUIRE_MESSAGE(saved, (saved ? "" : saved.error().message));
+  CHECK(targets_of(*saved->find_path("cube edge")) == Names{"P1", "P2", "P4", "P5", "P6", "Home"});
+
+  REQUIRE(shell.click("menu.edit"));
+  REQUIRE(shell.click("menu.edit.undo"));
+  CHECK(targets_of(the_path(editor)) == Names{"P1", "P2", "P3", "P4", "P5", "P6", "Home"});
+  CHECK(editor.document().cell().scene.find("P3").has_value());
+}
+
 TEST_CASE("simulation: step and play move the robot along the solved trajectory, pause holds, stop restores") {
   const fs::path file = test::case_study_one_file("simulation.yaml");
   auto owned = shell_with_paths_open(file);

@@ -39,6 +39,12 @@ struct KeptYaml {
   }
 };
 
+/// What went with a node that WorkCell::remove_node removed.
+struct RemovedReferences {
+  std::size_t moves = 0;  ///< moves to or through a removed node
+  std::size_t paths = 0;  ///< paths of a removed robot
+};
+
 struct WorkCell {
   Scene scene;
   std::vector<Path> paths;
@@ -56,6 +62,18 @@ struct WorkCell {
   /// The robot node called `name`; with an empty name, the only robot of the cell.
   /// The error says which robots exist when the choice is ambiguous or wrong.
   Expected<NodeId> robot_node(std::string_view name = {}) const;
+
+  /// Edits of a path's moves that keep what the file kept for each move
+  /// (KeptYaml::moves, by position) with that move.
+  void erase_move(Path& path, std::size_t index);
+  void swap_moves(Path& path, std::size_t a, std::size_t b);
+  /// Renames the node and everything that names it: the moves to or through it, the
+  /// paths of a robot and its solver choice.
+  Status rename_node(NodeId node, std::string name);
+  /// Removes the node and its subtree with everything that names them, so that the
+  /// cell still saves to a file that loads: the moves that go to or through a removed
+  /// node, and the paths and solver choice of a removed robot.
+  Expected<RemovedReferences> remove_node(NodeId node);
 };
 
 }  // namespace ukms
