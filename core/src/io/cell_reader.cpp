@@ -387,8 +387,10 @@ class CellReader {
   void read_solver_choice(const YAML::Node& v) {
     if (!v.IsMap()) fail(v, "'solver_choice' maps robot names to solver ids");
     check_unique_keys(v);
+    // An empty id is no pin, as a robot's `solver: ""` is (the saved file has none).
     for (const auto& kv : v)
-      cell_.solver_choice[kv.first.Scalar()] = scalar(kv.second, "solver_choice");
+      if (std::string solver = scalar(kv.second, "solver_choice"); !solver.empty())
+        cell_.solver_choice[kv.first.Scalar()] = std::move(solver);
   }
 
   void read_paths(const YAML::Node& list) {

@@ -95,7 +95,7 @@ class CellWriter {
       out_ += '\n';
     }
     if (as_robot(object)) {
-      if (auto it = cell_.solver_choice.find(scene_.name(id)); it != cell_.solver_choice.end()) {
+      if (auto it = cell_.solver_choice.find(scene_.name(id)); it != cell_.solver_choice.end() && !it->second.empty()) {
         pad(out_, field);
         out_ += "solver: ";
         append_text(out_, it->second);
@@ -220,7 +220,7 @@ class CellWriter {
     bool any = false;
     for (const auto& [robot, solver] : cell_.solver_choice) {
       const auto node = scene_.find(robot);
-      if (node && as_robot(scene_.object(*node))) continue;
+      if ((node && as_robot(scene_.object(*node))) || solver.empty()) continue;  // an empty id pins nothing
       out_ += any ? ", " : "solver_choice: {";
       any = true;
       append_text(out_, robot);

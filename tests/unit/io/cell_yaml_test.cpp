@@ -165,6 +165,28 @@ TEST_CASE("save, load, save gives identical text for the examples") {
   }
 }
 
+TEST_CASE("an empty pinned solver is no pin, in solver_choice as on a robot, and saves as none") {
+  // Found by the YAML fuzzer (session 10): the map's "" was saved as the robot's
+  // `solver: ""`, which loads as no pin, so the second save differed from the first.
+  for (const char* pin : {"solver_choice: {arc: \"\"}\n", "solver_choice: {arc: !gpf}\n",
+                          "solver_choice: {ghost: \"\"}\n"}) {
+    CAPTURE(pin);
+    const WorkCell cell = parse_ok(std::string("ukms: 1\nobjects:\n  - {type: robot.gpf, name: arc}\n") + pin);
+    CHECK(cell.solver_choice.empty());
+    const std::string first = work_cell_to_yaml(cell);
+    CHECK(first.find("solver:") == std::string::npos);
+    CHECK(first.find("solver_choice") == std::string::npos);
+    CHECK(work_cell_to_yaml(parse_ok(first)) == first);
+  }
+  // A cell built in code with an empty pin saves none either.
+  WorkCell cell = parse_ok("ukms: 1\nobjects:\n  - {type: robot.gpf, name: arc}\n");
+  cell.solver_choice["arc"] = "";
+  cell.solver_choice["ghost"] = "";
+  const std::string saved = work_cell_to_yaml(cell);
+  CHECK(saved.find("solver:") == std::string::npos);
+  CHECK(saved.find("solver_choice") == std::string::npos);
+}
+
 TEST_CASE("an unknown object type is kept as a placeholder and saved back unchanged") {
   const std::string yaml = R"(ukms: 1
 objects:
