@@ -40,6 +40,17 @@ void check_joints(const JointVector& got, const JointVector& want) {
   }
 }
 
+/// File > Save, then the path as the saved file holds it (the file must load).
+Path saved_path(gui::HeadlessShell& shell, const fs::path& file) {
+  REQUIRE(shell.click("menu.file"));
+  REQUIRE(shell.click("menu.file.save"));
+  auto saved = load_work_cell(file, test::built_plugins());
+  REQUIRE_MESSAGE(saved, (saved ? "" : saved.error().message));
+  const Path* path = saved->find_path("cube edge");
+  REQUIRE(path != nullptr);
+  return *path;
+}
+
 std::unique_ptr<gui::HeadlessShell> shell_with_paths_open(const fs::path& file) {
   auto made = gui::HeadlessShell::create(test::built_plugins(), 1280, 900);
   REQUIRE_MESSAGE(made, (made ? "" : made.error().message));
@@ -156,17 +167,12 @@ TEST_CASE("path panel: zones and a circular move's via point reach the saved fil
   CHECK(editor.simulation().solution->segments[1].blend_s == 0);
   REQUIRE(shell.click("sim.stop"));
 
-  REQUIRE(shell.click("menu.file"));
-  REQUIRE(shell.click("menu.file.save"));
-  auto saved = load_work_cell(file, test::built_plugins());
-  REQUIRE_MESSAGE(saved, (saved ? "" : saved.error().message));
-  const Path* path = saved->find_path("cube edge");
-  REQUIRE(path != nullptr);
-  CHECK(path->moves[1].zone_mm == 0);
-  CHECK(path->moves[2].zone_mm == 10);
-  CHECK(path->moves[5].zone_mm == doctest::Approx(5));
-  CHECK(path->moves[6].type == MoveType::circular);
-  CHECK(path->moves[6].via == "P3");
+  const Path saved = saved_path(shell, file);
+  CHECK(saved.moves[1].zone_mm == 0);
+  CHECK(saved.moves[2].zone_mm == 10);
+  CHECK(saved.moves[5].zone_mm == doctest::Approx(5));
+  CHECK(saved.moves[6].type == MoveType::circular);
+  CHECK(saved.moves[6].via == "P3");
 
   // Undo takes back the via point, then the move type; made joint again, the move
   // drops its via point.
@@ -197,11 +203,7 @@ TEST_CASE("path panel: deleting a target point takes its moves with it, so the c
   REQUIRE(shell.frames(2));
   CHECK_FALSE(editor.probe().find("path.move.7.name").has_value());
 
-  REQUIRE(shell.click("menu.file"));
-  REQUIRE(shell.click("menu.file.save"));
-  auto saved = load_work_cell(file, test::built_plugins());
-  REQUIRE_MESSAGE(saved, (saved ? "" : saved.error().message));
-  CHECK(targets_of(*saved->find_path("cube edge")) == Names{"P1", "P2", "P4", "P5", "P6", "Home"});
+  CHECK(targets_of(saved_path(shell, file)) == Names{"P1", "P2", "P4", "P5", "P6", "Home"});
 
   REQUIRE(shell.click("menu.edit"));
   REQUIRE(shell.click("menu.edit.undo"));
