@@ -189,6 +189,37 @@ TEST_CASE("path panel: zones and a circular move's via point reach the saved fil
   CHECK(the_path(editor).moves[1].via.empty());
 }
 
+TEST_CASE("path panel: with two target points a move cannot be made circular, so the cell still saves") {
+  const fs::path file = test::case_study_one_file("two_targets.yaml");
+  auto owned = shell_with_paths_open(file);
+  gui::HeadlessShell& shell = *owned;
+  gui::Editor& editor = shell.editor();
+  for (const char* name : {"P3", "P4", "P5", "P6", "Home"}) {
+    CAPTURE(name);
+    editor.select(name);
+    REQUIRE(shell.frames(1));
+    REQUIRE(shell.click("toolbar.delete"));
+  }
+  using Names = std::vector<std::string>;
+  REQUIRE(targets_of(the_path(editor)) == Names{"P1", "P2"});
+  REQUIRE(shell.frames(2));
+
+  // The move from P1 to P2 has no third point to pass through: the circular entry is
+  // offered greyed out and a click on it changes nothing.
+  REQUIRE(the_path(editor).moves[1].type == MoveType::linear);
+  REQUIRE(shell.click("path.move.2.type"));
+  REQUIRE(shell.click("path.move.2.type.circular"));
+  CHECK(the_path(editor).moves[1].type == MoveType::linear);
+  CHECK(the_path(editor).moves[1].via.empty());
+  // The other entries still work.
+  REQUIRE(shell.click("path.move.2.type.joint"));
+  CHECK(the_path(editor).moves[1].type == MoveType::joint);
+
+  const Path saved = saved_path(shell, file);
+  CHECK(targets_of(saved) == Names{"P1", "P2"});
+  CHECK(saved.moves[1].type == MoveType::joint);
+}
+
 TEST_CASE("path panel: deleting a target point takes its moves with it, so the cell still saves to a file that loads") {
   const fs::path file = test::case_study_one_file("delete_target.yaml");
   auto owned = shell_with_paths_open(file);
