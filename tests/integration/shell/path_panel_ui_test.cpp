@@ -9,6 +9,7 @@
 #include "built_plugins.hpp"
 #include "case_study_cell.hpp"
 #include "gui/headless_shell.hpp"
+#include "path_targets.hpp"
 #include "ukms/io/cell_path.hpp"
 #include "ukms/scene/robot.hpp"
 
@@ -17,17 +18,16 @@ using namespace ukms;
 
 namespace {
 
-std::vector<std::string> targets_of(const Path& path) {
-  std::vector<std::string> names;
-  for (const PathMove& m : path.moves) names.push_back(m.target);
-  return names;
-}
+using test::targets_of;
 
-const Path& the_path(gui::Editor& editor) {
-  const Path* p = editor.document().cell().find_path("cube edge");
+/// The example's one path, "cube edge", of a cell.
+const Path& cube_edge_of(const WorkCell& cell) {
+  const Path* p = cell.find_path("cube edge");
   REQUIRE(p != nullptr);
   return *p;
 }
+
+const Path& the_path(gui::Editor& editor) { return cube_edge_of(editor.document().cell()); }
 
 JointVector robot_joints(gui::Editor& editor) { return test::robot_of(editor).joints(); }
 
@@ -40,16 +40,17 @@ void check_joints(const JointVector& got, const JointVector& want) {
   }
 }
 
-/// File > Save, then the path as the saved file holds it (the file must load).
-Path saved_path(gui::HeadlessShell& shell, const fs::path& file) {
+/// File > Save, then the cell as the saved file holds it (the file must load).
+WorkCell saved_cell(gui::HeadlessShell& shell, const fs::path& file) {
   REQUIRE(shell.click("menu.file"));
   REQUIRE(shell.click("menu.file.save"));
   auto saved = load_work_cell(file, test::built_plugins());
   REQUIRE_MESSAGE(saved, (saved ? "" : saved.error().message));
-  const Path* path = saved->find_path("cube edge");
-  REQUIRE(path != nullptr);
-  return *path;
+  return std::move(*saved);
 }
+
+/// The path as the saved file holds it.
+Path saved_path(gui::HeadlessShell& shell, const fs::path& file) { return cube_edge_of(saved_cell(shell, file)); }
 
 std::unique_ptr<gui::HeadlessShell> shell_with_paths_open(const fs::path& file) {
   auto made = gui::HeadlessShell::create(test::built_plugins(), 1280, 900);
@@ -102,21 +103,17 @@ TEST_CASE("path panel: reorder, rename, delete, move type and speed reach the sa
   CHECK(targets_of(the_path(editor)) == Names{"P1", "Edge start", "P2", "P5", "P4", "P6"});
   CHECK(editor.document().cell().scene.find("Home").has_value());
 
-  REQUIRE(shell.click("menu.file"));
-  REQUIRE(shell.click("menu.file.save"));
   {
-    auto saved = load_work_cell(file, test::built_plugins());
-    REQUIRE_MESSAGE(saved, (saved ? "" : saved.error().message));
-    const Path* path = saved->find_path("cube edge");
-    REQUIRE(path != nullptr);
-    CHECK(targets_of(*path) == Names{"P1", "Edge start", "P2", "P5", "P4", "P6"});
-    CHECK(path->moves[1].type == MoveType::joint);
-    CHECK(path->moves[1].speed == doctest::Approx(35));
-    CHECK(path->moves[2].type == MoveType::linear);
-    CHECK(path->moves[2].speed == doctest::Approx(250));
-    CHECK(saved->scene.find("Edge start").has_value());
-    CHECK_FALSE(saved->scene.find("P3").has_value());
-    CHECK(saved->scene.find("Home").has_value());
+    const WorkCell saved = saved_cell(shell, file);
+    const Path& path = cube_edge_of(saved);
+    CHECK(targets_of(path) == Names{"P1", "Edge start", "P2", "P5", "P4", "P6"});
+    CHECK(path.moves[1].type == MoveType::joint);
+    CHECK(path.moves[1].speed == doctest::Approx(35));
+    CHECK(path.moves[2].type == MoveType::linear);
+    CHECK(path.moves[2].speed == doctest::Approx(250));
+    CHECK(saved.scene.find("Edge start").has_value());
+    CHECK_FALSE(saved.scene.find("P3").has_value());
+    CHECK(saved.scene.find("Home").has_value());
   }
 
   // Undo brings the deleted move back, then the old speed.

@@ -7,10 +7,12 @@
 #include <sstream>
 
 #include "built_plugins.hpp"
+#include "path_targets.hpp"
 #include "ukms/io/cell_file.hpp"
 
 using namespace ukms;
 using ukms::test::built_plugins;
+using ukms::test::targets_of;
 
 namespace {
 
@@ -47,12 +49,6 @@ std::string move_line(const std::string& yaml, const std::string& target) {
   const auto at = yaml.find("{target: " + target + ",");
   REQUIRE_MESSAGE(at != std::string::npos, "no move to " << target << " in\n" << yaml);
   return yaml.substr(at, yaml.find('\n', at) - at);
-}
-
-std::vector<std::string> targets_of(const Path& path) {
-  std::vector<std::string> names;
-  for (const PathMove& m : path.moves) names.push_back(m.target);
-  return names;
 }
 
 }  // namespace
