@@ -20,17 +20,18 @@
 #include <string>
 #include <vector>
 
-#include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainiksolverpos_nr_jl.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
 
+#include "kdl_chain.hpp"
 #include "robot_chains.hpp"
 #include "ukms/kinematics/forward.hpp"
 #include "ukms/plugin/registry.hpp"
 
 using namespace ukms;
+using namespace ukms::bench;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -49,43 +50,6 @@ struct Robot {
 };
 
 // ---- KDL side -------------------------------------------------------------------
-
-KDL::Chain to_kdl(const Chain& chain) {
-  KDL::Chain out;
-  for (const DhRow& r : chain.rows()) {
-    const KDL::Joint joint(r.type == JointType::revolute ? KDL::Joint::RotZ : KDL::Joint::TransZ);
-    out.addSegment(KDL::Segment(joint, KDL::Frame::DH(r.a / 1000.0, r.alpha, r.d / 1000.0, r.theta)));
-  }
-  const Pose& t = chain.flange_T_tool();
-  KDL::Rotation rot;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) rot(i, j) = t.linear()(i, j);
-  out.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None),
-                              KDL::Frame(rot, KDL::Vector(t.translation().x() / 1000.0,
-                                                          t.translation().y() / 1000.0,
-                                                          t.translation().z() / 1000.0))));
-  return out;
-}
-
-KDL::Frame to_kdl(const Pose& p) {
-  KDL::Rotation rot;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) rot(i, j) = p.linear()(i, j);
-  return KDL::Frame(rot, KDL::Vector(p.translation().x() / 1000.0, p.translation().y() / 1000.0,
-                                     p.translation().z() / 1000.0));
-}
-
-KDL::JntArray to_kdl(const JointVector& q) {
-  KDL::JntArray out(static_cast<unsigned>(q.size()));
-  for (int i = 0; i < q.size(); ++i) out(static_cast<unsigned>(i)) = q[i];
-  return out;
-}
-
-JointVector from_kdl(const KDL::JntArray& q) {
-  JointVector out(static_cast<int>(q.rows()));
-  for (int i = 0; i < out.size(); ++i) out[i] = q(static_cast<unsigned>(i));
-  return out;
-}
 
 // Whole turns removed where an equivalent angle fits the limits (what a caller of
 // KDL has to do itself).
@@ -274,7 +238,7 @@ int main(int argc, char** argv) {
     KDL::Frame f;
     suite.kdl.back()->fk.JntToCart(to_kdl(r.seeds[0]), f);
     const Pose ours = forward_kinematics(r.chain, r.seeds[0]);
-    const double gap = (Vector3(f.p.x(), f.p.y(), f.p.z()) * 1000.0 - ours.translation()).norm();
+    const double gap = (position_mm(f) - ours.translation()).norm();
     if (gap > 1e-6) {
       std::fprintf(stderr, "%s: KDL and UKMS forward kinematics differ by %g mm\n", r.name.c_str(), gap);
       return 1;
