@@ -37,7 +37,9 @@ std::string to_string(const Configuration& c) {
 }
 
 bool has_arm_elbow_wrist(const Chain& chain) {
-  if (chain.dof() < 6) return false;
+  // A seventh joint makes the arm redundant: a pose has a continuum of solutions, and
+  // frame 4's origin is no wrist centre. Eight branches exist for six joints only.
+  if (chain.dof() != 6) return false;
   for (int i = 0; i < 6; ++i)
     if (chain.row(i).type != JointType::revolute) return false;
   return true;

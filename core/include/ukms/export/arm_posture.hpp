@@ -8,8 +8,8 @@
 namespace ukms {
 
 struct ArmPosture {
-  /// False when the chain has not the shape (fewer than 6 joints, or one of the
-  /// first six prismatic); the other fields are then meaningless.
+  /// False when the chain has not the shape (not six joints, or one of them
+  /// prismatic); the other fields are then meaningless.
   bool valid = false;
   /// The wrist centre W is behind the J1 axis: (W - O1) . x1 < 0, x1 being the
   /// horizontal direction from the J1 axis to the J2 axis at the current J1.

@@ -33,7 +33,7 @@ struct Configuration {
 /// "+1,+1,-1" style, with "0" for undefined fields.
 std::string to_string(const Configuration& c);
 
-/// True when A, E and W are meaningful: at least six joints, the first six revolute.
+/// True when A, E and W are meaningful: exactly six joints, all revolute.
 bool has_arm_elbow_wrist(const Chain& chain);
 
 /// Indicators (errata.md convention 4):
