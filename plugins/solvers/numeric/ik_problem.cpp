@@ -62,6 +62,7 @@ Expected<bool> check_iterative_options(const Chain& chain, const IkOptions& o) {
 IkProblem make_problem(const Chain& chain, const Pose& base_T_tool, const IkOptions& options,
                        bool position_only) {
   IkProblem p;
+  p.chain = &chain;
   p.dof = chain.dof();
   p.length_scale = options.orientation_weight_mm > 0.0 ? options.orientation_weight_mm
                                                        : chain_length_scale(chain);
@@ -69,17 +70,10 @@ IkProblem make_problem(const Chain& chain, const Pose& base_T_tool, const IkOpti
     const DhRow& r = chain.row(i);
     ProblemJoint& j = p.joints[static_cast<std::size_t>(i)];
     j.revolute = r.type == JointType::revolute;
-    j.theta = r.theta;
-    j.d = r.d;
-    j.a = r.a;
-    j.cos_alpha = chain.cos_alpha(i);
-    j.sin_alpha = chain.sin_alpha(i);
     j.min = r.min;
     j.max = r.max;
     j.step_scale = j.revolute ? 1.0 : p.length_scale;
   }
-  p.flange_R_tool = chain.flange_T_tool().linear();
-  p.flange_p_tool = chain.flange_T_tool().translation();
   p.target_R = base_T_tool.linear();
   p.target_p = base_T_tool.translation();
   p.orientation_weight = position_only ? 0.0 : 1.0;

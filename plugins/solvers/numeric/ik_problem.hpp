@@ -1,6 +1,6 @@
 #pragma once
-// One inverse-kinematics problem, prepared once per solve call: the chain's DH rows
-// in a flat form, the joint limits, the target and the weights of the error.
+// One inverse-kinematics problem, prepared once per solve call: the chain, its joint
+// limits in a flat form, the target and the weights of the error.
 
 #include <array>
 #include <string>
@@ -13,8 +13,6 @@ namespace ukms::numeric {
 
 struct ProblemJoint {
   bool revolute = true;
-  double theta = 0.0, d = 0.0, a = 0.0;  ///< DH offsets (rad, mm)
-  double cos_alpha = 1.0, sin_alpha = 0.0;
   double min = 0.0, max = 0.0;  ///< limits of q (rad or mm)
   /// Multiplies the normalised step: 1 for revolute joints, the length scale (mm)
   /// for prismatic ones, so that damping treats 1 rad and `length_scale` mm alike.
@@ -22,10 +20,9 @@ struct ProblemJoint {
 };
 
 struct IkProblem {
+  const Chain* chain = nullptr;  ///< the chain solved; it outlives the solve call
   int dof = 0;
   std::array<ProblemJoint, kMaxJoints> joints;
-  Matrix3 flange_R_tool = Matrix3::Identity();
-  Vector3 flange_p_tool = Vector3::Zero();
   Matrix3 target_R = Matrix3::Identity();  ///< base_T_tool, rotation
   Vector3 target_p = Vector3::Zero();      ///< base_T_tool, translation (mm)
   /// mm of position error that weigh as much as 1 rad of orientation error.

@@ -1,7 +1,10 @@
 #include "local_search.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
+
+#include "ukms/kinematics/jacobian.hpp"
 
 namespace ukms::numeric {
 namespace {
@@ -56,7 +59,8 @@ class LocalSearch {
   using Mat = Eigen::Matrix<double, N, N, Eigen::ColMajor, kMax, kMax>;
   using Vec6 = Eigen::Matrix<double, 6, 1>;
 
-  explicit LocalSearch(const IkProblem& p) : p_(p), n_(p.dof), inv_length_(1.0 / p.length_scale) {}
+  LocalSearch(const IkProblem& p, LimitRule limits)
+      : p_(p), n_(p.dof), inv_length_(1.0 / p.length_scale), turn_at_limits_(limits == LimitRule::turn) {}
 
   SearchResult run(const JointVector& start, int max_iterations, const Deadline& deadline) {
     State cur(n_), trial(n_);
@@ -129,44 +133,20 @@ class LocalSearch {
            (p_.orientation_weight == 0.0 || s.orientation_error_rad <= p_.orientation_tolerance_rad);
   }
 
-  // Tool pose, normalised error and normalised geometric Jacobian at s.q in one pass
-  // over the DH rows (the running frame's axes, no 4x4 products).
+  // Tool pose and geometric Jacobian at s.q from the core (one pass over the DH
+  // rows), then the error and the Jacobian in normalised units.
   void evaluate(State& s) const {
-    Vector3 x = Vector3::UnitX(), y = Vector3::UnitY(), z = Vector3::UnitZ(), o = Vector3::Zero();
-    Eigen::Matrix<double, 3, N, Eigen::ColMajor, 3, kMax> axes(3, n_), origins(3, n_);
-    for (int i = 0; i < n_; ++i) {
-      const ProblemJoint& j = p_.joints[static_cast<std::size_t>(i)];
-      axes.col(i) = z;
-      origins.col(i) = o;
-      const double theta = j.revolute ? j.theta + s.q[i] : j.theta;
-      const double d = j.revolute ? j.d : j.d + s.q[i];
-      const double ct = std::cos(theta), st = std::sin(theta);
-      const Vector3 x_new = ct * x + st * y;
-      const Vector3 y_rot = ct * y - st * x;
-      o += d * z + j.a * x_new;
-      const Vector3 z_old = z;
-      x = x_new;
-      y = j.cos_alpha * y_rot + j.sin_alpha * z_old;
-      z = j.cos_alpha * z_old - j.sin_alpha * y_rot;
-    }
-    Matrix3 R;
-    R.col(0) = x;
-    R.col(1) = y;
-    R.col(2) = z;
-    const Vector3 tool = o + R * p_.flange_p_tool;
-    const Matrix3 R_tool = R * p_.flange_R_tool;
+    Pose base_T_tool;
+    const Jacobian J = jacobian(*p_.chain, JointVector(s.q), base_T_tool);
+    const Vector3 tool = base_T_tool.translation();
+    const Matrix3 R_tool = base_T_tool.linear();
 
     const double w = p_.orientation_weight;
     for (int i = 0; i < n_; ++i) {
-      const ProblemJoint& j = p_.joints[static_cast<std::size_t>(i)];
-      const Vector3 zi = axes.col(i);
-      if (j.revolute) {
-        s.J.template block<3, 1>(0, i) = zi.cross(tool - origins.col(i)) * inv_length_;
-        s.J.template block<3, 1>(3, i) = zi * w;
-      } else {
-        s.J.template block<3, 1>(0, i) = zi * (inv_length_ * j.step_scale);
-        s.J.template block<3, 1>(3, i).setZero();
-      }
+      // Rows like e; a prismatic column per length_scale mm, like the step.
+      const double scale = p_.joints[static_cast<std::size_t>(i)].step_scale;
+      s.J.template block<3, 1>(0, i) = J.block<3, 1>(0, i) * (inv_length_ * scale);
+      s.J.template block<3, 1>(3, i) = J.block<3, 1>(3, i) * (w * scale);
     }
     const Vector3 dp = p_.target_p - tool;
     Vector3 rot;
@@ -177,10 +157,11 @@ class LocalSearch {
     s.cost = 0.5 * s.e.squaredNorm();
   }
 
-  // True when v, or v moved by whole turns (revolute joints), lies within the limits.
+  // True when v, or v moved by whole turns (revolute joints, LimitRule::turn), lies
+  // within the limits.
   bool fits_by_turn(int i, double v) const {
     if (p_.inside(i, v)) return true;
-    if (!p_.joints[static_cast<std::size_t>(i)].revolute) return false;
+    if (!turn_at_limits_ || !p_.joints[static_cast<std::size_t>(i)].revolute) return false;
     const double placed = p_.place_in_limits(i, v);
     return p_.inside(i, placed) && std::abs(std::remainder(placed - v, 2.0 * kPi)) < 1e-9;
   }
@@ -234,8 +215,9 @@ class LocalSearch {
     q_next = s.q;
     for (int i = 0; i < n_; ++i) {
       if (frozen[i]) continue;
-      const double dq = delta[i] * p_.joints[static_cast<std::size_t>(i)].step_scale;
-      q_next[i] = p_.place_in_limits(i, s.q[i] + fraction * dq);
+      const ProblemJoint& j = p_.joints[static_cast<std::size_t>(i)];
+      const double v = s.q[i] + fraction * delta[i] * j.step_scale;
+      q_next[i] = turn_at_limits_ ? p_.place_in_limits(i, v) : std::clamp(v, j.min, j.max);
     }
     return q_next.allFinite();
   }
@@ -243,17 +225,18 @@ class LocalSearch {
   const IkProblem& p_;
   const int n_;
   const double inv_length_;
+  const bool turn_at_limits_;
 };
 
 }  // namespace
 
 SearchResult local_search(const IkProblem& problem, const JointVector& start, int max_iterations,
-                          const Deadline& deadline) {
+                          const Deadline& deadline, LimitRule limits) {
   // Fixed sizes for the common arms: the 6x6 and 7x7 solves are then unrolled.
   switch (problem.dof) {
-    case 6: return LocalSearch<6>(problem).run(start, max_iterations, deadline);
-    case 7: return LocalSearch<7>(problem).run(start, max_iterations, deadline);
-    default: return LocalSearch<Eigen::Dynamic>(problem).run(start, max_iterations, deadline);
+    case 6: return LocalSearch<6>(problem, limits).run(start, max_iterations, deadline);
+    case 7: return LocalSearch<7>(problem, limits).run(start, max_iterations, deadline);
+    default: return LocalSearch<Eigen::Dynamic>(problem, limits).run(start, max_iterations, deadline);
   }
 }
 

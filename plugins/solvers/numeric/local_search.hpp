@@ -11,7 +11,8 @@
 // outwards is frozen and the step is recomputed with the others (the error is
 // redistributed, not clipped away); a step that would carry another joint past its
 // limit is shortened as a whole so it stops there. A revolute joint that leaves its
-// range is first moved by whole turns (2 pi) when an equivalent angle fits.
+// range is first moved by whole turns (2 pi) when an equivalent angle fits, unless
+// the search tracks a seed (LimitRule::stop).
 
 #include <chrono>
 
@@ -33,6 +34,12 @@ enum class SearchEnd {
   deadline,         ///< the call's time budget ran out
 };
 
+/// What a revolute joint does at a limit it could pass by a whole turn.
+enum class LimitRule {
+  turn,  ///< continue one turn away (-180 deg after +180 deg): any solution is welcome
+  stop,  ///< stop there: tracking a seed, the solution must be reached without a jump
+};
+
 struct SearchResult {
   JointVector q;  ///< the last iterate, within the limits, finite
   SearchEnd end = SearchEnd::stalled;
@@ -45,6 +52,6 @@ struct SearchResult {
 /// Searches from `start` (placed into the limits first). Never returns NaN: a
 /// non-finite step ends the search at the last finite iterate.
 SearchResult local_search(const IkProblem& problem, const JointVector& start, int max_iterations,
-                          const Deadline& deadline);
+                          const Deadline& deadline, LimitRule limits = LimitRule::turn);
 
 }  // namespace ukms::numeric

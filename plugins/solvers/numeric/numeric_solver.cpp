@@ -1,5 +1,6 @@
 #include "numeric_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -16,7 +17,7 @@ namespace {
 
 // After a failed search from the seed, this many restarts stay near it (within
 // kNearSeedSpread) before the search spreads over the whole joint space.
-constexpr int kNearSeedRestarts = 2;
+constexpr int kNearSeedRestarts = 4;
 // Nearest mode: searches near the seed after a solution on another arm or elbow
 // branch than the seed's, before that solution is returned.
 constexpr int kBranchRetries = 4;
@@ -60,14 +61,20 @@ class StartPoints {
     return q;
   }
 
+  /// True when restart `restart_index` starts near the seed (else anywhere).
+  bool near_seed(int restart_index, bool near_seed_only) const {
+    return seed_ && (near_seed_only || restart_index <= kNearSeedRestarts);
+  }
+
   JointVector restart(int restart_index, bool near_seed_only) {
     JointVector q(p_.dof);
-    const bool near = seed_ && (near_seed_only || restart_index <= kNearSeedRestarts);
+    const bool near = near_seed(restart_index, near_seed_only);
     for (int i = 0; i < p_.dof; ++i) {
       const ProblemJoint& j = p_.joints[static_cast<std::size_t>(i)];
       if (near) {
+        // Clamped, not turned: a seed at +180 deg must not restart at -179 deg.
         const double spread = j.revolute ? kNearSeedSpread : kNearSeedSpread * (j.max - j.min);
-        q[i] = p_.place_in_limits(i, (*seed_)[i] + rng_.uniform(-spread, spread));
+        q[i] = std::clamp(p_.place_in_limits(i, (*seed_)[i]) + rng_.uniform(-spread, spread), j.min, j.max);
         continue;
       }
       double lo = j.min, hi = j.max;
@@ -127,6 +134,25 @@ bool crosses_branch(const Configuration& seed, const Configuration& c) {
   return (c.arm != 0 && c.arm != seed.arm) || (c.elbow != 0 && c.elbow != seed.elbow);
 }
 
+// The largest joint distance from the seed once each revolute joint of q sits at its
+// turn nearest the seed within the limits (what the IkSolver wrapper returns).
+double gap_at_nearest_turns(const IkProblem& p, const JointVector& q, const JointVector& seed) {
+  double worst = 0.0;
+  for (int i = 0; i < p.dof; ++i) {
+    const ProblemJoint& j = p.joints[static_cast<std::size_t>(i)];
+    double v = q[i];
+    if (j.revolute) {
+      const double turns = std::round((seed[i] - v) / (2.0 * kPi));
+      for (const double k : {turns - 1.0, turns, turns + 1.0}) {
+        const double w = q[i] + k * 2.0 * kPi;
+        if (p.inside(i, w) && std::abs(w - seed[i]) < std::abs(v - seed[i])) v = w;
+      }
+    }
+    worst = std::max(worst, std::abs(v - seed[i]));
+  }
+  return worst;
+}
+
 }  // namespace
 
 Support NumericSolver::do_supports(const Chain& chain) const {
@@ -163,6 +189,7 @@ IkResult NumericSolver::do_solve(const Chain& chain, const Pose& base_T_tool,
     if (c.arm != 0 && c.elbow != 0) seed_branch = c;
   }
   int retries_left = -1;  // searches near the seed left once off_branch is set
+  int off_branch_rank = 0;  // 1: on another arm or elbow branch, 2: a turn away (worse)
   SearchResult best;
   best.cost = std::numeric_limits<double>::infinity();
   int searches = 0, without_improvement = 0;
@@ -173,9 +200,14 @@ IkResult NumericSolver::do_solve(const Chain& chain, const Pose& base_T_tool,
       out_of_time = true;
       break;
     }
-    const JointVector start =
-        searches == 0 ? starts.first() : starts.restart(searches, stay || off_branch.has_value());
-    const SearchResult r = local_search(problem, start, options.max_iterations, deadline);
+    const bool near_only = stay || off_branch.has_value();
+    const JointVector start = searches == 0 ? starts.first() : starts.restart(searches, near_only);
+    // Tracking a seed, a joint must not pass its limit by a turn: the answer would be a
+    // jump of nearly 2 pi (+179 deg to -179 deg) from the seed. From a far seed (plain
+    // nearest mode) passing is what finds a solution fast, so only a jump found near
+    // the seed sends the search back there with the limits as walls.
+    const SearchResult r = local_search(problem, start, options.max_iterations, deadline,
+                                        near_only ? LimitRule::stop : LimitRule::turn);
     ++searches;
     result.iterations += r.iterations;
     if (r.cost < best.cost * (1.0 - 1e-9)) {
@@ -187,17 +219,23 @@ IkResult NumericSolver::do_solve(const Chain& chain, const Pose& base_T_tool,
     if (r.end == SearchEnd::converged) {
       if (nearest) {
         // Near a shoulder or elbow singularity the neighbouring branch's solution is
-        // close to the seed too: when the search from the seed (or a retry near it)
-        // ends there, look again near the seed before settling for it.
-        const bool tracking = (searches == 1 || off_branch.has_value()) && seed_branch &&
+        // close to the seed too, and near a limit the same pose a turn away: when the
+        // search from the seed (or a retry near it) ends there, look again near the
+        // seed before settling for it.
+        const bool tracking = (searches == 1 || off_branch.has_value()) && options.seed &&
                               found.turn_free_gap(r.q, *options.seed) <= kTrackingRadius;
-        if (!(tracking && crosses_branch(*seed_branch, configuration(chain, r.q)))) {
+        const bool jumped = tracking && gap_at_nearest_turns(problem, r.q, *options.seed) > kTrackingRadius;
+        const bool other_branch =
+            tracking && seed_branch && crosses_branch(*seed_branch, configuration(chain, r.q));
+        const int rank = jumped ? 2 : other_branch ? 1 : 0;
+        if (rank == 0) {
           nearest_solution = r.q;
           break;
         }
-        if (!off_branch) {
+        if (!off_branch || rank < off_branch_rank) {  // keep the better of the two
+          if (!off_branch) retries_left = kBranchRetries;
           off_branch = r.q;
-          retries_left = kBranchRetries;
+          off_branch_rank = rank;
           continue;
         }
       } else {
