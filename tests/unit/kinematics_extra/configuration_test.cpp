@@ -71,6 +71,31 @@ TEST_CASE("the wrist flip (q4 + 180, -q5, q6 + 180) keeps the pose and A, E, it 
   }
 }
 
+TEST_CASE("W falls back to sign(n . y5) when s . y5 is 0 (q6 = +-90 deg)") {
+  // Both robots have alpha6 = 0 and no theta6 offset, so frame 6 is frame 5 turned by q6
+  // about z5: s = y6 = -sin(q6) x5 + cos(q6) y5 and n = x6 = cos(q6) x5 + sin(q6) y5.
+  // s . y5 = cos(q6) vanishes at q6 = +-90 deg; then W = sign(n . y5) = sign(sin(q6)):
+  // +1 at +90 (and -270), -1 at -90 (and 270).
+  const std::pair<double, int> cases[] = {{90, 1}, {-90, -1}, {270, -1}, {-270, 1}};
+  constexpr std::uint32_t kSeed = 4545;
+  std::mt19937 rng(kSeed);
+  for (const Chain& chain : {irb6400(), arcmate120il()}) {
+    for (auto [q6_deg, wrist] : cases) {
+      CAPTURE(q6_deg);
+      for (int k = 0; k < 50; ++k) {
+        JointVector q(6);
+        for (int i = 0; i < 5; ++i) q[i] = std::uniform_real_distribution<double>(-kPi, kPi)(rng);
+        q[5] = deg_to_rad(q6_deg);
+        std::vector<Pose> frames;
+        link_frames(chain, q, frames);
+        const Vector3 y5 = frames[5].linear().col(1);
+        REQUIRE(std::abs(frames[6].linear().col(1).dot(y5)) < 1e-9);  // the fallback's case
+        CHECK(configuration(chain, q).wrist == wrist);
+      }
+    }
+  }
+}
+
 TEST_CASE("A is +1 when a positive theta2 moves the wrist centre up") {
   constexpr std::uint32_t kSeed = 4343;
   std::mt19937 rng(kSeed);
