@@ -24,6 +24,11 @@ std::optional<std::string> check_range(const PropertyInfo& info, double v, const
   return std::nullopt;
 }
 
+// "an integer", "an enumeration", "a number" ...
+std::string article(PropertyType t) {
+  return t == PropertyType::integer || t == PropertyType::enumeration ? "an " : "a ";
+}
+
 }  // namespace
 
 std::string_view to_string(PropertyType t) {
@@ -59,7 +64,7 @@ bool holds_type(const PropertyValue& v, PropertyType t) {
 std::optional<std::string> validate(const PropertyInfo& info, const PropertyValue& value) {
   const std::string key = "'" + info.key + "'";
   if (!holds_type(value, info.type))
-    return "property " + key + " takes a " + std::string(to_string(info.type));
+    return "property " + key + " takes " + article(info.type) + std::string(to_string(info.type));
   if (info.read_only) return "property " + key + " is read-only";
   switch (info.type) {
     case PropertyType::number: return check_range(info, std::get<double>(value), key);
