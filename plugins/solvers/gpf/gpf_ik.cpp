@@ -416,11 +416,13 @@ bool clearly_farther(double b2, double a2) {
   return std::sqrt(b2) > a + 1e-9 * (1.0 + a);
 }
 
-}  // namespace
-
+// The dispatched kernels have internal linkage: GCC 12 gives the ifunc and resolver of an
+// external target_clones function default visibility whatever -fvisibility or a visibility
+// attribute says, so solve() and solve_nearest() would leave the plugin (DESIGN.md section 4
+// allows only the entry symbols). The public functions below forward to them.
 UKMS_CPU_DISPATCH
-void solve(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& seed, double reach_tolerance_mm,
-           GpfSolutions& out) {
+void solve_kernel(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& seed, double reach_tolerance_mm,
+                  GpfSolutions& out) {
   reset(out);
   Target t;
   if (!prepare(m, base_T_tool, t)) return;
@@ -443,8 +445,8 @@ void solve(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& seed, doub
 }
 
 UKMS_CPU_DISPATCH
-bool solve_nearest(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& seed, const NearestQuery& n,
-                   double reach_tolerance_mm, GpfSolutions& out) {
+bool solve_nearest_kernel(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& seed, const NearestQuery& n,
+                          double reach_tolerance_mm, GpfSolutions& out) {
   reset(out);
   Target t;
   if (!prepare(m, base_T_tool, t)) return true;  // no solution, as solve() says
@@ -514,6 +516,18 @@ bool solve_nearest(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& se
   out.solution[best_index] = best;
   out.count = 1;
   return true;
+}
+
+}  // namespace
+
+void solve(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& seed, double reach_tolerance_mm,
+           GpfSolutions& out) {
+  solve_kernel(m, base_T_tool, seed, reach_tolerance_mm, out);
+}
+
+bool solve_nearest(const GpfModel& m, const Pose& base_T_tool, const GpfSeed& seed, const NearestQuery& n,
+                   double reach_tolerance_mm, GpfSolutions& out) {
+  return solve_nearest_kernel(m, base_T_tool, seed, n, reach_tolerance_mm, out);
 }
 
 }  // namespace ukms::gpf
