@@ -1,17 +1,22 @@
 // ukms export CELL --format ID [--path NAME] -o DIR [--cartesian] [--set KEY=VALUE]...
 // Writes the program files of a path in a controller's language. An unknown
 // --format lists the formats the loaded plugins provide. Files are written
-// atomically; nothing is written when the export fails.
+// atomically; nothing is written when the export fails. The settings are the
+// robot's stored ones (its `export:` map), each overridden by a --set of its key.
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "json_output.hpp"
 #include "ukms/export/export_settings.hpp"
+#include "ukms/export/move_form.hpp"
+#include "ukms/export/program_check.hpp"
 #include "ukms/io/atomic_file.hpp"
 #include "ukms/io/cell_file.hpp"
 #include "ukms/io/cell_path.hpp"
+#include "ukms/io/robot_export_settings.hpp"
 #include "ukms/motion/program_builder.hpp"
 
 namespace ukms::cli {
@@ -58,6 +63,7 @@ int run_export(Context& ctx) {
   }
   ExportOptions options;
   options.cartesian = ctx.args.flag("--cartesian");
+  std::map<std::string, std::string> command_line;
   if (const auto* sets = ctx.args.values("--set"))
     for (const std::string& s : *sets) {
       const auto eq = s.find('=');
@@ -65,7 +71,7 @@ int run_export(Context& ctx) {
         *ctx.err << ctx.program << ": --set '" << s << "' is not KEY=VALUE\n";
         return kExitUsage;
       }
-      options.settings[s.substr(0, eq)] = s.substr(eq + 1);
+      command_line[s.substr(0, eq)] = s.substr(eq + 1);
     }
   if (auto t = ctx.args.value("--timestamp")) {
     options.timestamp = *t;
@@ -105,8 +111,26 @@ int run_export(Context& ctx) {
     *ctx.err << ctx.program << ": path '" << path->name << "': " << program.error().message << "\n";
     return kExitNoSolution;
   }
+  if (options.cartesian) {  // the exporters keep such moves as joints; say which and why
+    const Chain chain = program_chain(*program);
+    for (std::size_t i = 0; i < program->moves.size(); ++i)
+      if (writes_joint_form(chain, program->moves[i], true))
+        *ctx.err << ctx.program << ": warning: move " << i + 1 << " ('" << program->moves[i].target_name
+                 << "') is at a wrist singularity (J4 and J6 axes within " << kWristSingularDeg
+                 << " deg of parallel): written as joints, not as a Cartesian target\n";
+  }
+  const RobotExportSettings* stored = nullptr;
+  if (auto robot = cell->robot_node(path->robot))
+    if (auto it = cell->export_settings.find(*robot); it != cell->export_settings.end()) stored = &it->second;
+  options = export_options_for(stored ? *stored : RobotExportSettings{}, command_line, std::move(options));
   auto files = exporter->write(*program, options);
   if (!files) {
+    // A bad setting in the file is a cell error: where it is, not only what it says.
+    if (stored)
+      if (auto e = stored_setting_error(*stored, command_line, ctx.args.positional[0], path->robot, files.error())) {
+        *ctx.err << ctx.program << ": " << e->message << "\n";
+        return kExitInput;
+      }
     *ctx.err << ctx.program << ": " << exporter->id() << ": " << files.error().message << "\n";
     return kExitInput;
   }

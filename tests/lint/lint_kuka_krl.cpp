@@ -171,6 +171,10 @@ LintResult lint_kuka_krl(const std::vector<ExportedFile>& files, const LintOptio
   // $TOOL is in KUKA's flange frame (x out of the flange with tool_axis x): back to
   // the modelled flange's.
   r.tool = turn_back.inverse() * r.tool * turn_back;
+  // Points too, so that they are the modelled tool's pose (LintPoint::pose) as the
+  // round trip compares them; with x they are written turned by Ry(-90).
+  for (auto& [key, point] : r.points)
+    if (!point.joint_form) point.pose = point.pose * turn_back;
   if (options.chain) {
     const Chain& chain = *options.chain;
     bool elbow_inverted = false;
@@ -183,7 +187,7 @@ LintResult lint_kuka_krl(const std::vector<ExportedFile>& files, const LintOptio
         const LintPoint& p = r.points[*key];
         if (p.joint_form) { q = chain.from_controller(p.joints); continue; }
         if (!q) continue;
-        auto next = track_linear(chain, *q, frame * p.pose * turn_back);
+        auto next = track_linear(chain, *q, frame * p.pose);
         if (!next) { q.reset(); continue; }
         const JointVector c = boundary_stable(chain.to_controller(*next));
         const ArmPosture a = arm_posture(chain, *next);

@@ -254,7 +254,7 @@ class CellReader {
     for (const MapView::Entry& e : fields.entries()) {
       const std::string& key = e.key.Scalar();
       if (key == "type" || key == "name" || key == "link" || key == "children") continue;
-      if (robot && key == "solver") continue;
+      if (robot && (key == "solver" || key == "export")) continue;
       if (std::any_of(properties.begin(), properties.end(), [&](const PropertyInfo& p) { return p.key == key; }))
         continue;
       append_kept(kept, e.key, e.value);
@@ -273,6 +273,7 @@ class CellReader {
         const std::string solver = scalar(*s, "solver");
         if (!solver.empty()) cell_.solver_choice[name] = solver;
       }
+      if (const YAML::Node* e = fields.find("export")) read_export_settings(*e, *id, what);
     }
     if (const YAML::Node* children = fields.find("children")) read_objects(*children, *id, name, depth + 1);
   }
@@ -352,6 +353,28 @@ class CellReader {
       if (const YAML::Node n = c["name"]; n && n.IsScalar()) names_.insert(n.Scalar());
       collect_names(c["children"], depth + 1);
     }
+  }
+
+  // A robot's `export:` map of exporter settings. Only the form is checked here: the
+  // exporter that reads a setting checks its value when exporting, so a cell keeps
+  // settings for exporters this build does not load.
+  void read_export_settings(const YAML::Node& map, NodeId robot, const std::string& what) {
+    if (map.IsNull()) return;
+    if (!map.IsMap()) fail(map, what + ", field 'export': a map of exporter settings {fanuc.elbow_polarity: -1, ...}");
+    check_unique_keys(map);
+    RobotExportSettings settings;
+    for (const auto& kv : map) {
+      const std::string key = kv.first.Scalar();
+      const std::size_t dot = key.find('.');
+      if (dot == 0 || dot == std::string::npos || dot + 1 == key.size())
+        fail(kv.first, what + ", field 'export': '" + key +
+                           "' is not an exporter setting (PREFIX.NAME, e.g. fanuc.max_lines)");
+      if (!kv.second.IsScalar() || kv.second.Scalar().empty())
+        fail(kv.second, what + ", field 'export', setting '" + key + "': the value is a number or a word");
+      const YAML::Mark m = kv.second.Mark();
+      settings[key] = StoredSetting{kv.second.Scalar(), m.line + 1, m.column + 1};
+    }
+    if (!settings.empty()) cell_.export_settings[robot] = std::move(settings);
   }
 
   void read_view(const YAML::Node& v) {

@@ -101,6 +101,17 @@ class CellWriter {
         append_text(out_, it->second);
         out_ += '\n';
       }
+      if (auto it = cell_.export_settings.find(id); it != cell_.export_settings.end() && !it->second.empty()) {
+        pad(out_, field);
+        out_ += "export: {";
+        for (auto s = it->second.begin(); s != it->second.end(); ++s) {
+          if (s != it->second.begin()) out_ += ", ";
+          append_text(out_, s->first);
+          out_ += ": ";
+          append_text(out_, s->second.value);
+        }
+        out_ += "}\n";
+      }
     }
     if (auto it = cell_.kept.nodes.find(id); it != cell_.kept.nodes.end())
       write_kept_block(out_, it->second, field);

@@ -63,6 +63,7 @@ Expected<RemovedReferences> WorkCell::remove_node(NodeId node) {
     const NodeId n = todo.back();
     todo.pop_back();
     gone.insert(scene.name(n));
+    export_settings.erase(n);  // a later node must not inherit them
     for (NodeId child : scene.children(n)) todo.push_back(child);
   }
   if (Status s = scene.remove(node); !s) return Error{s.message()};

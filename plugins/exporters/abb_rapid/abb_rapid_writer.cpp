@@ -9,6 +9,7 @@
 #include "ukms/export/arm_posture.hpp"
 #include "ukms/export/export_settings.hpp"
 #include "ukms/export/identifiers.hpp"
+#include "ukms/export/move_form.hpp"
 #include "ukms/export/number_format.hpp"
 #include "ukms/export/point_table.hpp"
 #include "ukms/export/program_check.hpp"
@@ -117,7 +118,7 @@ class Writer {
       const std::string c = sanitize_text(m.comment, kCommentForbidden, kCommentLength);
       if (!c.empty()) s.comments.push_back(c);
       s.type = m.type;
-      const bool joint_form = m.type == MoveType::joint && !cartesian_;
+      const bool joint_form = writes_joint_form(chain_, m, cartesian_);
       s.to = points_.intern((joint_form ? "j" : "p") + m.target_name, joint_form,
                             user_T_base * m.base_T_target, m.joints);
       if (m.type == MoveType::circular)

@@ -9,6 +9,7 @@
 #include "ukms/export/arm_posture.hpp"
 #include "ukms/export/export_settings.hpp"
 #include "ukms/export/identifiers.hpp"
+#include "ukms/export/move_form.hpp"
 #include "ukms/export/number_format.hpp"
 #include "ukms/export/point_table.hpp"
 #include "ukms/export/program_check.hpp"
@@ -94,7 +95,7 @@ class Writer {
       const std::string comment = sanitize_text(m.comment, kCommentForbidden, 1000);
       it.comments = split_text(comment, kCommentWidth, kCommentPieces);
       it.letter = m.type == MoveType::joint ? 'J' : m.type == MoveType::linear ? 'L' : 'C';
-      it.joint_form = m.type == MoveType::joint && !cartesian_;
+      it.joint_form = writes_joint_form(chain_, m, cartesian_);
       it.target_text = m.target_name;
       it.target = user_T_base * m.base_T_target;
       it.q = m.joints;

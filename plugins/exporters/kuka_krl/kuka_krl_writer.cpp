@@ -6,6 +6,7 @@
 #include "ukms/export/arm_posture.hpp"
 #include "ukms/export/export_settings.hpp"
 #include "ukms/export/identifiers.hpp"
+#include "ukms/export/move_form.hpp"
 #include "ukms/export/number_format.hpp"
 #include "ukms/export/point_table.hpp"
 #include "ukms/export/program_check.hpp"
@@ -169,7 +170,7 @@ class Writer {
       const Step& s = steps_[i];
       const ProgramMove& m = program_.moves[i];
       for (const std::string& c : s.comments) body.push_back("; " + c);
-      const bool joint_form = m.type == MoveType::joint && !cartesian_;
+      const bool joint_form = writes_joint_form(chain_, m, cartesian_);
       const std::size_t to = points.intern(std::string(joint_form ? "XJ" : "X") + m.target_name, joint_form,
                                            user_T_base * m.base_T_target, m.joints);
       std::string approx;

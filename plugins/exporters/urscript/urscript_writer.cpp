@@ -6,6 +6,7 @@
 
 #include "ukms/export/export_settings.hpp"
 #include "ukms/export/identifiers.hpp"
+#include "ukms/export/move_form.hpp"
 #include "ukms/export/number_format.hpp"
 #include "ukms/export/program_check.hpp"
 #include "ukms/math/convention.hpp"
@@ -122,7 +123,7 @@ Expected<std::vector<ExportedFile>> write_script(const Program& program, const E
     if (m.type == MoveType::joint) {
       const std::string v = fixed(std::min(m.speed, 100.0) / 100.0 * st.max_joint_speed, 4);
       std::string q;
-      if (options.cartesian) {
+      if (!writes_joint_form(chain, m, options.cartesian)) {
         q = target(m.base_T_target);
       } else {
         const JointVector cq = chain.to_controller(m.joints);

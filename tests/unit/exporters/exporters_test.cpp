@@ -6,6 +6,7 @@
 
 #include "case_study_programs.hpp"
 #include "export_harness.hpp"
+#include "ukms/export/move_form.hpp"
 #include "ukms/io/atomic_file.hpp"
 #include "ukms/math/convention.hpp"
 
@@ -30,7 +31,7 @@ void check_round_trip(const std::string& id, const Program& program, const lint:
     CHECK(lm.type == m.type);
     const lint::LintPoint& p = parsed.points.at(lm.target);
     if (p.joint_form) {
-      CHECK((m.type == MoveType::joint && !cartesian));
+      CHECK(writes_joint_form(chain, m, cartesian));  // wrist-singular targets stay joints
       JointVector c = chain.to_controller(m.joints);
       // Printed with 3 (FANUC), 4 (ABB, KUKA) or 6 (UR, rad) decimals.
       CHECK((p.joints - c).cwiseAbs().maxCoeff() < deg_to_rad(0.0006));

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "ukms/io/robot_export_settings.hpp"
 #include "ukms/motion/path.hpp"
 #include "ukms/scene/scene.hpp"
 
@@ -50,6 +51,9 @@ struct WorkCell {
   std::vector<Path> paths;
   /// Robot node name -> pinned solver id.
   std::map<std::string, std::string> solver_choice;
+  /// Robot node -> its exporter settings (the robot's `export:` map), by node so that
+  /// renaming the robot keeps them.
+  std::unordered_map<NodeId, RobotExportSettings> export_settings;
   ViewSettings view;
   /// What the file held that this build does not understand (see KeptYaml).
   KeptYaml kept;
@@ -72,7 +76,7 @@ struct WorkCell {
   Status rename_node(NodeId node, std::string name);
   /// Removes the node and its subtree with everything that names them, so that the
   /// cell still saves to a file that loads: the moves that go to or through a removed
-  /// node, and the paths and solver choice of a removed robot.
+  /// node, and the paths, solver choice and exporter settings of a removed robot.
   Expected<RemovedReferences> remove_node(NodeId node);
 };
 

@@ -3,7 +3,7 @@ MODULE CaseStudy1
     CONST speeddata vUkms250 := [250,500,5000,1000];
     CONST speeddata vUkms500 := [500,500,5000,1000];
     CONST speeddata vUkms1000 := [1000,500,5000,1000];
-    CONST robtarget pHome := [[1688.000,0.000,2075.000],[0.70710678,0.00000000,0.70710678,0.00000000],[0,0,0,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+    CONST jointtarget jHome := [[0.0000,90.0000,0.0000,0.0000,0.0000,0.0000],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
     CONST robtarget pP1 := [[1399.505,-650.252,875.503],[0.27059761,-0.65328540,0.65327720,0.27059937],[-1,0,-1,2],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
     CONST robtarget pP2 := [[1399.503,-450.242,875.508],[0.27059970,-0.65328583,0.65327868,0.27059268],[-1,0,-1,2],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
     CONST robtarget pP3 := [[1399.500,-250.248,875.494],[0.27059696,-0.65328358,0.65327865,0.27060091],[-1,0,-1,2],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
@@ -15,7 +15,7 @@ MODULE CaseStudy1
         ConfJ \On;
         ConfL \On;
         ! start at home
-        MoveJ pHome, vUkms500, fine, tool0;
+        MoveAbsJ jHome \NoEOffs, vUkms500, fine, tool0;
         ! approach the cube edge
         MoveJ pP1, vUkms1000, fine, tool0;
         MoveL pP2, vUkms250, z10, tool0;
@@ -24,6 +24,6 @@ MODULE CaseStudy1
         MoveL pP5, vUkms250, z10, tool0;
         MoveL pP6, vUkms250, fine, tool0;
         ! back home
-        MoveJ pHome, vUkms500, fine, tool0;
+        MoveAbsJ jHome \NoEOffs, vUkms500, fine, tool0;
     ENDPROC
 ENDMODULE

@@ -36,9 +36,9 @@ CONTROL_CODE	= 00000000 00000000;
 /POS
 P[1:"Home"]{
    GP1:
-	UF : 1, UT : 1,		CONFIG : 'F U T, 0, 0, 0',
-	X =  1688.000  mm,	Y =     0.000  mm,	Z =  2075.000  mm,
-	W =     0.000 deg,	P =    90.000 deg,	R =     0.000 deg
+	UF : 1, UT : 1,
+	J1=     0.000 deg,	J2=    90.000 deg,	J3=     0.000 deg,
+	J4=     0.000 deg,	J5=     0.000 deg,	J6=     0.000 deg
 };
 P[2:"P1"]{
    GP1:

@@ -8,7 +8,7 @@ MODULE cube_edge
     CONST robtarget pP4 := [[1399.500,-50.250,875.500],[0.27059805,-0.65328148,0.65328148,0.27059805],[-1,-2,0,1],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
     CONST robtarget pP5 := [[1399.500,150.250,875.500],[0.27059805,-0.65328148,0.65328148,0.27059805],[0,-2,0,1],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
     CONST robtarget pP6 := [[1399.500,350.250,875.500],[0.27059805,-0.65328148,0.65328148,0.27059805],[0,-2,0,1],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-    CONST robtarget pHome := [[1688.000,0.000,2075.000],[0.70710678,0.00000000,0.70710678,0.00000000],[0,-1,0,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+    CONST jointtarget jHome := [[0.0000,90.0000,0.0000,-87.5406,0.0000,87.5406],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
 
     PROC main()
         ConfJ \On;
@@ -19,6 +19,6 @@ MODULE cube_edge
         MoveL pP4, vUkms250, z10, tool0;
         MoveL pP5, vUkms250, z10, tool0;
         MoveL pP6, vUkms250, fine, tool0;
-        MoveJ pHome, vUkms500, fine, tool0;
+        MoveAbsJ jHome \NoEOffs, vUkms500, fine, tool0;
     ENDPROC
 ENDMODULE

@@ -67,8 +67,8 @@ P[6:"P6"]{
 };
 P[7:"Home"]{
    GP1:
-	UF : 1, UT : 1,		CONFIG : 'F U T, 0, 0, 0',
-	X =  1688.000  mm,	Y =     0.000  mm,	Z =  2075.000  mm,
-	W =     0.000 deg,	P =    90.000 deg,	R =     0.000 deg
+	UF : 1, UT : 1,
+	J1=     0.000 deg,	J2=    90.000 deg,	J3=     0.000 deg,
+	J4=   -87.541 deg,	J5=     0.000 deg,	J6=    87.541 deg
 };
 /END
