@@ -165,7 +165,7 @@ LintResult lint_kuka_krl(const std::vector<ExportedFile>& files, const LintOptio
     for (const std::string& c : calls_by[s]) for (const LintMove& mv : moves_by[c]) r.moves.push_back(mv);
   }
   const auto& st = options.export_options.settings;
-  bool axis_x = false;
+  bool axis_x = true;  // the exporter's default
   if (auto it = st.find("kuka.tool_axis"); it != st.end()) axis_x = it->second == "x";
   const Pose turn_back = make_pose(Vector3::Zero(), axis_x ? rot_y(deg_to_rad(90.0)) : Matrix3::Identity());
   // $TOOL is in KUKA's flange frame (x out of the flange with tool_axis x): back to

@@ -35,7 +35,7 @@ const std::vector<std::string> kReserved{
 
 struct Settings {
   bool inline_frames = false;
-  bool tool_axis_x = false;
+  bool tool_axis_x = true;
   bool elbow_inverted = false;
   int max_lines = 1400;
 };
@@ -46,7 +46,7 @@ Expected<Settings> read_settings(const ExportOptions& o) {
       !s)
     return Error{s.message()};
   auto frames = setting_choice(o, "kuka.frames", "controller", {"controller", "inline"});
-  auto axis = setting_choice(o, "kuka.tool_axis", "z", {"z", "x"});
+  auto axis = setting_choice(o, "kuka.tool_axis", "x", {"x", "z"});  // KUKA's tool direction is x
   auto elbow = setting_choice(o, "kuka.elbow_polarity", "1", {"1", "-1"});
   auto lines = setting_int(o, "kuka.max_lines", 1400, 20, 100000);
   if (!frames) return frames.error();

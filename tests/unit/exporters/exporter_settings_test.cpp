@@ -143,6 +143,31 @@ TEST_CASE("kuka-krl: kuka.elbow_polarity swaps S bit 1") {
   CHECK(has(after(exported("kuka-krl", p, {{"kuka.elbow_polarity", "-1"}}, ".dat"), "XP1={", "}"), ",S 2,T 35,"));
 }
 
+TEST_CASE("kuka-krl: kuka.tool_axis x, the default, puts the modelled tool direction on KUKA's x") {
+  const Program p = with_tool(make_pose(Vector3(0, 0, 150), Matrix3::Identity()));
+  const std::string x = exported("kuka-krl", p, {}, ".src");
+  const std::string z = exported("kuka-krl", p, {{"kuka.tool_axis", "z"}}, ".src");
+  CHECK(x == exported("kuka-krl", p, {{"kuka.tool_axis", "x"}}, ".src"));
+  CHECK(has(x, "$TOOL = TOOL_DATA[1]  ; expected {X 150.000,Y 0.000,Z 0.000,A 0.0000,B 0.0000,C 0.0000}"));
+  CHECK(has(z, "$TOOL = TOOL_DATA[1]  ; expected {X 0.000,Y 0.000,Z 150.000,A 0.0000,B 0.0000,C 0.0000}"));
+  // P1's tool points down and along +y at 45 deg: with z that is A -90, B 45, C 180
+  // (z = R * z0); with x the frame turned by Ry(-90), A 90, B 45, C 0 (x = R' * x0).
+  const std::regex abc(",A (-?[0-9.]+),B (-?[0-9.]+),C (-?[0-9.]+),S");
+  std::smatch m;
+  const std::string px = after(exported("kuka-krl", p, {}, ".dat"), "XP1={", "}");
+  const std::string pz = after(exported("kuka-krl", p, {{"kuka.tool_axis", "z"}}, ".dat"), "XP1={", "}");
+  REQUIRE(std::regex_search(px, m, abc));
+  CHECK(std::stod(m[1]) == doctest::Approx(90.0).epsilon(3e-5));
+  CHECK(std::stod(m[2]) == doctest::Approx(45.0).epsilon(3e-5));
+  CHECK(std::abs(std::stod(m[3])) < 0.001);
+  REQUIRE(std::regex_search(pz, m, abc));
+  CHECK(std::stod(m[1]) == doctest::Approx(-90.0).epsilon(3e-5));
+  CHECK(std::stod(m[2]) == doctest::Approx(45.0).epsilon(3e-5));
+  CHECK(std::abs(std::stod(m[3])) == doctest::Approx(180.0).epsilon(3e-5));
+  // The positions are the TCP's either way.
+  CHECK(px.substr(0, px.find(",A")) == pz.substr(0, pz.find(",A")));
+}
+
 TEST_CASE("kuka-krl: kuka.frames writes TOOL_DATA and BASE_DATA or the frames inline") {
   const Program p = with_tool(make_pose(Vector3(0, 0, 150), Matrix3::Identity()));
   const std::string numbered = exported("kuka-krl", p, {{"kuka.tool_axis", "x"}}, ".src");
