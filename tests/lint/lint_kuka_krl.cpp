@@ -165,12 +165,16 @@ LintResult lint_kuka_krl(const std::vector<ExportedFile>& files, const LintOptio
     for (const std::string& c : calls_by[s]) for (const LintMove& mv : moves_by[c]) r.moves.push_back(mv);
   }
   const auto& st = options.export_options.settings;
-  bool axis_x = false;
+  bool axis_x = true;  // the exporter's default
   if (auto it = st.find("kuka.tool_axis"); it != st.end()) axis_x = it->second == "x";
   const Pose turn_back = make_pose(Vector3::Zero(), axis_x ? rot_y(deg_to_rad(90.0)) : Matrix3::Identity());
   // $TOOL is in KUKA's flange frame (x out of the flange with tool_axis x): back to
   // the modelled flange's.
   r.tool = turn_back.inverse() * r.tool * turn_back;
+  // Points too, so that they are the modelled tool's pose (LintPoint::pose) as the
+  // round trip compares them; with x they are written turned by Ry(-90).
+  for (auto& [key, point] : r.points)
+    if (!point.joint_form) point.pose = point.pose * turn_back;
   if (options.chain) {
     const Chain& chain = *options.chain;
     bool elbow_inverted = false;
@@ -183,7 +187,7 @@ LintResult lint_kuka_krl(const std::vector<ExportedFile>& files, const LintOptio
         const LintPoint& p = r.points[*key];
         if (p.joint_form) { q = chain.from_controller(p.joints); continue; }
         if (!q) continue;
-        auto next = track_linear(chain, *q, frame * p.pose * turn_back);
+        auto next = track_linear(chain, *q, frame * p.pose);
         if (!next) { q.reset(); continue; }
         const JointVector c = boundary_stable(chain.to_controller(*next));
         const ArmPosture a = arm_posture(chain, *next);
