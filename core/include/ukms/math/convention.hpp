@@ -40,8 +40,8 @@ Expected<Pose> pose_from_values(Convention c, std::span<const double> values);
 
 /// The values of a pose. Angles in (-180, 180] deg (ur-rotvec: rotation angle in
 /// [0, pi] rad). In gimbal lock (middle angle at +-90 deg) the rightmost rotation of
-/// the product (thesis: roll, fanuc-wpr: W, kuka-abc: C) is set to 0 and the leftmost
-/// takes the whole rotation about that axis.
+/// the product (thesis: roll, fanuc-wpr: W, yaskawa: Rx, kuka-abc: C, staubli: rz) is
+/// set to 0 and the leftmost takes the whole rotation about that axis.
 std::vector<double> pose_to_values(Convention c, const Pose& pose);
 
 /// A rotation matrix from three angles (rad) in the product order of the convention;
