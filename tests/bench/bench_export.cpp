@@ -1,4 +1,6 @@
-// Export of a 100,000-move path in each format: time per export and bytes written.
+// Export of a 100,000-move path in each format, with joint values for joint moves (the
+// default) and with Cartesian targets and configuration data (--cartesian): time per
+// export and bytes written.
 // A sweep of linear moves along the case-study-1 cube edge and back (IRB6400,
 // solution 3 of Table 5.3 as the start, poses from FK), every 50th a joint move.
 #include <benchmark/benchmark.h>
@@ -44,7 +46,7 @@ ukms::Registry& registry() {
   return *r;
 }
 
-void BM_Export(benchmark::State& state, const char* id) {
+void BM_Export(benchmark::State& state, const char* id, bool cartesian) {
   static const ukms::Program program = long_program(100000);
   const ukms::Exporter* e = registry().exporter(id);
   if (!e) {
@@ -53,6 +55,7 @@ void BM_Export(benchmark::State& state, const char* id) {
   }
   ukms::ExportOptions options;
   options.timestamp = "2024-01-01 12:00:00";
+  options.cartesian = cartesian;
   std::size_t bytes = 0, files = 0;
   for (auto _ : state) {
     auto out = e->write(program, options);
@@ -73,7 +76,11 @@ void BM_Export(benchmark::State& state, const char* id) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_Export, fanuc_ls, "fanuc-ls")->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK_CAPTURE(BM_Export, abb_rapid, "abb-rapid")->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK_CAPTURE(BM_Export, kuka_krl, "kuka-krl")->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK_CAPTURE(BM_Export, urscript, "urscript")->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Export, fanuc_ls, "fanuc-ls", false)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Export, abb_rapid, "abb-rapid", false)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Export, kuka_krl, "kuka-krl", false)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Export, urscript, "urscript", false)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Export, fanuc_ls_cartesian, "fanuc-ls", true)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Export, abb_rapid_cartesian, "abb-rapid", true)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Export, kuka_krl_cartesian, "kuka-krl", true)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Export, urscript_cartesian, "urscript", true)->Unit(benchmark::kMillisecond)->Iterations(3);
