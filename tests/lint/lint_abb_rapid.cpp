@@ -26,6 +26,21 @@ struct Declared {
 
 }  // namespace
 
+namespace detail {
+
+// confdata [cf1,cf4,cf6,cfx]: quadrants of axes 1, 4, 6 and cfx = 4 b + 2 e + w.
+std::string abb_configuration(const Chain& chain, const JointVector& q, const ExportOptions& o) {
+  const bool elbow_inverted = setting(o, "abb.elbow_polarity", "1") == "-1";
+  const JointVector c = boundary_stable(chain.to_controller(q));
+  const ArmPosture a = arm_posture(chain, q);
+  auto quad = [](double rad) { return static_cast<int>(std::floor(rad_to_deg(rad) / 90.0 + 1e-12)); };
+  const int cfx = 4 * (a.behind ? 1 : 0) + 2 * ((a.elbow_up != elbow_inverted) ? 0 : 1) + (c[4] < 0 ? 1 : 0);
+  return std::to_string(quad(c[0])) + "," + std::to_string(quad(c[3])) + "," + std::to_string(quad(c[5])) + "," +
+         std::to_string(cfx);
+}
+
+}  // namespace detail
+
 LintResult lint_abb_rapid(const std::vector<ExportedFile>& files, const LintOptions& options) {
   LintResult r;
   static const std::regex module_re(R"(^MODULE ([A-Za-z][A-Za-z0-9_]*)$)");
@@ -171,31 +186,11 @@ LintResult lint_abb_rapid(const std::vector<ExportedFile>& files, const LintOpti
     }
   if (!procs.count("main")) add(r, files.empty() ? "" : files[0].name, 0, "abb.module", "no PROC main()");
 
-  if (options.chain) {
-    const Chain& chain = *options.chain;
-    bool elbow_inverted = false;
-    if (auto it = options.export_options.settings.find("abb.elbow_polarity"); it != options.export_options.settings.end())
-      elbow_inverted = it->second == "-1";
-    std::optional<JointVector> q;
-    const Pose frame = r.user_frame;
-    for (const LintMove& mv : r.moves)
-      for (const std::string* key : {&mv.via, &mv.target}) {
-        if (key->empty() || !r.points.count(*key)) continue;
-        const LintPoint& p = r.points[*key];
-        if (p.joint_form) { q = chain.from_controller(p.joints); continue; }
-        if (!q) continue;
-        auto next = track_linear(chain, *q, frame * p.pose);
-        if (!next) { q.reset(); continue; }
-        const JointVector c = boundary_stable(chain.to_controller(*next));
-        const ArmPosture a = arm_posture(chain, *next);
-        auto quad = [](double rad) { return static_cast<int>(std::floor(rad_to_deg(rad) / 90.0 + 1e-12)); };
-        const int cfx = 4 * (a.behind ? 1 : 0) + 2 * ((a.elbow_up != elbow_inverted) ? 0 : 1) + (c[4] < 0 ? 1 : 0);
-        const std::string want = std::to_string(quad(c[0])) + "," + std::to_string(quad(c[3])) + "," + std::to_string(quad(c[5])) + "," + std::to_string(cfx);
-        if (want != p.config && mv.type != MoveType::joint)
-          add(r, p.file, p.line, "abb.confdata", "confdata [" + p.config + "] of '" + p.name + "' but the solution reached along the path gives [" + want + "]");
-        q = next;
-      }
-  }
+  const Pose frame = r.user_frame;  // the file states its work object
+  ConfigurationCheck check{"abb-rapid", "abb.confdata", nullptr, [&](const LintPoint& p) { return frame * p.pose; },
+                           [](const LintPoint& p) { return p.file; }};
+  if (options.chain) check.dh_of = [&](const JointVector& c) { return options.chain->from_controller(c); };
+  check_configuration(r, options, check);
   return r;
 }
 

@@ -18,13 +18,30 @@ std::string LintResult::report() const {
   return s;
 }
 
-LintResult lint_files(std::string_view format, const std::vector<ExportedFile>& files, const LintOptions& options) {
+namespace {
+
+LintResult lint_format(std::string_view format, const std::vector<ExportedFile>& files, const LintOptions& options) {
   if (format == "fanuc-ls") return lint_fanuc_ls(files, options);
   if (format == "abb-rapid") return lint_abb_rapid(files, options);
   if (format == "kuka-krl") return lint_kuka_krl(files, options);
   if (format == "urscript") return lint_urscript(files, options);
   LintResult r;
   r.findings.push_back({"", 0, "lint.format", "no lint for format '" + std::string(format) + "'"});
+  return r;
+}
+
+}  // namespace
+
+LintResult lint_files(std::string_view format, const std::vector<ExportedFile>& files, const LintOptions& options) {
+  LintResult r = lint_format(format, files, options);
+  // A rule missing from lint_rules() would have no broken file: say so wherever it fires.
+  const std::vector<std::string>& known = lint_rules(format);
+  for (std::size_t i = 0, n = r.findings.size(); i < n; ++i) {
+    const std::string rule = r.findings[i].rule;
+    if (!detail::starts_with(rule, "lint.") && !std::binary_search(known.begin(), known.end(), rule))
+      r.findings.push_back({r.findings[i].file, r.findings[i].line, "lint.unlisted-rule",
+                            "'" + rule + "' is not in lint_rules()"});
+  }
   return r;
 }
 

@@ -1,4 +1,5 @@
 // FANUC .LS lint: notes/pendant-formats.md section 1.1.
+#include <algorithm>
 #include <cmath>
 #include <regex>
 #include <set>
@@ -19,24 +20,42 @@ struct Program {
   std::vector<std::string> calls;
 };
 
-std::string setting(const LintOptions& o, const std::string& key, const std::string& fallback) {
-  auto it = o.export_options.settings.find(key);
-  return it == o.export_options.settings.end() ? fallback : it->second;
+JointVector controller_of(const JointVector& q, const Chain& chain, int j23) {
+  JointVector c = chain.to_controller(q);
+  c[2] -= j23 * c[1];
+  return c;
 }
 
-// The CONFIG text that the joints give, from the notes' definitions.
-std::string expected_config(const Chain& chain, const JointVector& q, const JointVector& c, const LintOptions& o) {
-  const ArmPosture a = arm_posture(chain, q);
-  const bool flip = setting(o, "fanuc.flip_when", "j5-positive") == "j5-positive" ? c[4] >= 0.0 : c[4] < 0.0;
-  const bool up = a.elbow_up != (setting(o, "fanuc.elbow_polarity", "1") == "-1");
-  std::string s = std::string(flip ? "F" : "N") + " " + (up ? "U" : "D") + " " + (a.behind ? "B" : "T");
-  const bool j456 = setting(o, "fanuc.turn_joints", "1,4,6") == "4,5,6";
-  for (int j : j456 ? std::vector<int>{3, 4, 5} : std::vector<int>{0, 3, 5})
-    s += ", " + std::to_string(static_cast<int>(std::floor((c[j] + kPi) / (2 * kPi))));
-  return s;
+int j23_coupling(const ExportOptions& o) { return std::stoi(setting(o, "fanuc.j23_coupling", "0")); }
+
+bool leap(int year) { return (year % 4 == 0 && year % 100 != 0) || year % 400 == 0; }
+
+// "DATE yy-mm-dd  TIME hh:mm:ss" naming a real day and time (the years 2000-2099).
+bool valid_date(const std::string& text) {
+  static const std::regex date_re(R"(^DATE (\d\d)-(\d\d)-(\d\d)  TIME (\d\d):(\d\d):(\d\d)$)");
+  std::smatch d;
+  if (!std::regex_match(text, d, date_re)) return false;
+  const int year = 2000 + std::stoi(d[1]), month = std::stoi(d[2]), day = std::stoi(d[3]);
+  static const int days[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  if (month < 1 || month > 12) return false;
+  const int last = days[month - 1] + (month == 2 && leap(year) ? 1 : 0);
+  return day >= 1 && day <= last && std::stoi(d[4]) < 24 && std::stoi(d[5]) < 60 && std::stoi(d[6]) < 60;
 }
 
-void lint_file(const ExportedFile& f, LintResult& r, std::vector<Program>& programs) {
+// DEFAULT_GROUP: one field per motion group, 5 (the common form) or 7 (newer
+// controllers), group 1 (the arm) in use and the others 1 or '*'.
+bool valid_default_group(const std::string& fields) {
+  const auto f = split(fields, ',');
+  if ((f.size() != 5 && f.size() != 7) || f[0] != "1") return false;
+  return std::all_of(f.begin(), f.end(), [](std::string_view x) { return x == "1" || x == "*"; });
+}
+
+constexpr std::size_t kLabelLength = 16;          // a position comment P[n:label]
+constexpr std::size_t kHeaderCommentLength = 16;  // the COMMENT attribute [verify]
+
+void lint_file(const ExportedFile& f, LintResult& r, std::vector<Program>& programs, const LintOptions& options) {
+  const std::size_t name_length =
+      static_cast<std::size_t>(std::stoi(setting(options.export_options, "fanuc.name_length", "8")));
   const auto lines = split_lines(f, "\r\n", "fanuc", r);
   static const std::regex prog_re(R"(^/PROG  ([A-Za-z0-9_]+)( .*)?$)");
   static const std::regex number_re(R"(^( {0,3}\d{1,4}):(.*)$)");
@@ -53,6 +72,9 @@ void lint_file(const ExportedFile& f, LintResult& r, std::vector<Program>& progr
   static const std::regex frame_re(R"(^  (UFRAME_NUM|UTOOL_NUM)=(\d+) ;$)");
   static const std::regex comment_re(R"(^  ! [^;]* ;$)");
   static const std::regex call_re(R"(^  CALL ([A-Z][A-Z0-9_]*) ;$)");
+  static const std::regex attr_comment_re(R"re(^COMMENT\t\t= "([^"]*)";$)re");
+  static const std::regex attr_group_re(R"(^DEFAULT_GROUP\t= (.*);$)");
+  static const std::regex attr_date_re(R"(^(CREATE\t\t|MODIFIED\t)= (.*);$)");
 
   Program prog;
   prog.file = f.name;
@@ -61,9 +83,21 @@ void lint_file(const ExportedFile& f, LintResult& r, std::vector<Program>& progr
   std::set<int> used, defined;
   std::map<int, int> use_line;
   std::map<int, std::pair<int, int>> frames_of;  // P number -> (UF, UT) stored with it
+  std::map<int, std::string> mn_label, pos_label;  // P number -> label in /MN, in /POS
+  bool comment_seen = false, group_seen = false;
+  int dates_seen = 0;
   const std::string base = f.name.size() > 3 ? f.name.substr(0, f.name.size() - 3) : f.name;
   if (f.name.size() < 4 || f.name.substr(f.name.size() - 3) != ".LS")
-    add(r, f.name, 0, "fanuc.name", "the file name must end in .LS");
+    add(r, f.name, 0, "fanuc.file-name", "the file name must end in .LS");
+  auto label = [&](int n, const std::ssub_match& g, std::map<int, std::string>& into, int ln) {
+    if (!g.matched) return;
+    std::string text = std::string(g).substr(1);  // after ':'
+    if (!text.empty() && text.front() == '"') text = text.substr(1, text.size() - 2);
+    if (text.size() > kLabelLength)
+      add(r, f.name, ln, "fanuc.label", "label '" + text + "' of P[" + std::to_string(n) + "] is longer than " +
+                                            std::to_string(kLabelLength) + " characters");
+    into.emplace(n, text);
+  };
   std::smatch m;
   auto point_key = [&](const std::string& n) { return f.name + ":" + n; };
   for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -75,8 +109,13 @@ void lint_file(const ExportedFile& f, LintResult& r, std::vector<Program>& progr
         continue;
       }
       prog.name = m[1];
-      if (!is_identifier(prog.name, 36) || prog.name != base || prog.name.find_first_of("abcdefghijklmnopqrstuvwxyz") != std::string::npos)
-        add(r, f.name, ln, "fanuc.name", "program name '" + prog.name + "' must be upper-case A-Z, 0-9, _, start with a letter, at most 36 characters and equal the file name");
+      if (!is_identifier(prog.name, name_length) ||
+          prog.name.find_first_of("abcdefghijklmnopqrstuvwxyz") != std::string::npos)
+        add(r, f.name, ln, "fanuc.name", "program name '" + prog.name + "' must be upper-case A-Z, 0-9, _, start " +
+                                             "with a letter and be at most fanuc.name_length = " +
+                                             std::to_string(name_length) + " characters");
+      if (prog.name != base)
+        add(r, f.name, ln, "fanuc.file-name", "program '" + prog.name + "' must have the file's name '" + base + "'");
       continue;
     }
     if (text == "/ATTR") { if (section != none) add(r, f.name, ln, "fanuc.sections", "/ATTR out of order"); section = attr; continue; }
@@ -90,6 +129,22 @@ void lint_file(const ExportedFile& f, LintResult& r, std::vector<Program>& progr
     }
     if (section == attr) {
       if (std::regex_match(text, m, line_count_re)) line_count = std::stoi(m[1]);
+      if (starts_with(text, "COMMENT")) {
+        comment_seen = true;
+        if (!std::regex_match(text, m, attr_comment_re) || m[1].length() > static_cast<long>(kHeaderCommentLength))
+          add(r, f.name, ln, "fanuc.attr-comment", "COMMENT must be a quoted text of at most 16 characters");
+      }
+      if (starts_with(text, "DEFAULT_GROUP")) {
+        group_seen = true;
+        if (!std::regex_match(text, m, attr_group_re) || !valid_default_group(m[1]))
+          add(r, f.name, ln, "fanuc.attr-group", "DEFAULT_GROUP must be 5 or 7 fields, 1 then 1 or *: '" + text + "'");
+      }
+      if (starts_with(text, "CREATE") || starts_with(text, "MODIFIED")) {
+        ++dates_seen;
+        if (!std::regex_match(text, m, attr_date_re) || !valid_date(m[2]))
+          add(r, f.name, ln, "fanuc.attr-date",
+              "not 'DATE yy-mm-dd  TIME hh:mm:ss' of a real day and time: '" + text + "'");
+      }
       continue;
     }
     if (section == mn) {
@@ -118,6 +173,7 @@ void lint_file(const ExportedFile& f, LintResult& r, std::vector<Program>& progr
       }
       const int n = std::stoi(m[1]);
       const int head = ln;
+      label(n, m[2], pos_label, ln);
       if (!defined.insert(n).second) add(r, f.name, ln, "fanuc.point-defined", "P[" + std::to_string(n) + "] is defined twice");
       std::vector<std::string> body;
       std::size_t k = i + 1;
@@ -167,12 +223,15 @@ void lint_file(const ExportedFile& f, LintResult& r, std::vector<Program>& progr
         }
       }
       if (!ok) add(r, f.name, head, "fanuc.position", "P[" + p.name + "] is not 'GP1:', 'UF : u, UT : t,' [CONFIG], then X/Y/Z + W/P/R or J1..J6 rows");
-      r.points[point_key(p.name)] = p;
+      else r.points[point_key(p.name)] = p;
       continue;
     }
     if (section == none) add(r, f.name, ln, "fanuc.sections", "text before /ATTR");
   }
   if (section != end) add(r, f.name, static_cast<int>(lines.size()), "fanuc.sections", "the file must end with /END");
+  if (!comment_seen) add(r, f.name, 0, "fanuc.attr-comment", "/ATTR has no COMMENT");
+  if (!group_seen) add(r, f.name, 0, "fanuc.attr-group", "/ATTR has no DEFAULT_GROUP");
+  if (dates_seen != 2) add(r, f.name, 0, "fanuc.attr-date", "/ATTR needs one CREATE and one MODIFIED date");
   if (line_count != static_cast<int>(prog.statements.size()))
     add(r, f.name, 0, "fanuc.line-count", "LINE_COUNT is " + std::to_string(line_count) + " but /MN has " +
                                               std::to_string(prog.statements.size()) + " lines");
@@ -199,6 +258,7 @@ void lint_file(const ExportedFile& f, LintResult& r, std::vector<Program>& progr
       return point_key(n);
     };
     if (std::regex_match(st, m, motion_re)) {
+      label(std::stoi(m[2]), m[3], mn_label, ln);
       mv.type = m[1] == "J" ? MoveType::joint : MoveType::linear;
       const int speed = std::stoi(m[4]);
       if ((m[1] == "J") != (m[5] == "%")) add(r, f.name, ln, "fanuc.motion", "J moves take %, L moves mm/sec");
@@ -212,6 +272,8 @@ void lint_file(const ExportedFile& f, LintResult& r, std::vector<Program>& progr
       const std::string first = st.substr(0, nl), second = nl == std::string::npos ? "" : st.substr(nl + 1);
       if (nl != std::string::npos && std::regex_match(first, a, circ_first_re) && std::regex_match(second, b, circ_second_re)) {
         mv.type = MoveType::circular;
+        label(std::stoi(a[1]), a[2], mn_label, ln);
+        label(std::stoi(b[1]), b[2], mn_label, ln);
         mv.via = use(a[1]);
         mv.target = use(b[1]);
         if (b[5].matched && std::stoi(b[5]) > 100) add(r, f.name, ln, "fanuc.motion", "CNT must be 0..100");
@@ -229,15 +291,36 @@ void lint_file(const ExportedFile& f, LintResult& r, std::vector<Program>& progr
     if (!defined.count(n)) add(r, f.name, use_line[n], "fanuc.point-defined", "P[" + std::to_string(n) + "] is used but not defined in /POS");
   for (int n : defined)
     if (!used.count(n)) add(r, f.name, 0, "fanuc.point-defined", "P[" + std::to_string(n) + "] is defined but never used");
+  for (const auto& [n, text] : mn_label)
+    if (pos_label.count(n) && pos_label[n] != text)
+      add(r, f.name, use_line[n], "fanuc.label", "P[" + std::to_string(n) + ":" + text + "] but /POS labels it '" +
+                                                     pos_label[n] + "'");
   programs.push_back(std::move(prog));
 }
 
 }  // namespace
 
+namespace detail {
+
+// The CONFIG text that the joints give, from the notes' definitions.
+std::string fanuc_configuration(const Chain& chain, const JointVector& q, const ExportOptions& o) {
+  const JointVector c = boundary_stable(controller_of(q, chain, j23_coupling(o)));
+  const ArmPosture a = arm_posture(chain, q);
+  const bool flip = setting(o, "fanuc.flip_when", "j5-positive") == "j5-positive" ? c[4] >= 0.0 : c[4] < 0.0;
+  const bool up = a.elbow_up != (setting(o, "fanuc.elbow_polarity", "1") == "-1");
+  std::string s = std::string(flip ? "F" : "N") + " " + (up ? "U" : "D") + " " + (a.behind ? "B" : "T");
+  const bool j456 = setting(o, "fanuc.turn_joints", "1,4,6") == "4,5,6";
+  for (int j : j456 ? std::vector<int>{3, 4, 5} : std::vector<int>{0, 3, 5})
+    s += ", " + std::to_string(static_cast<int>(std::floor((c[j] + kPi) / (2 * kPi))));
+  return s;
+}
+
+}  // namespace detail
+
 LintResult lint_fanuc_ls(const std::vector<ExportedFile>& files, const LintOptions& options) {
   LintResult r;
   std::vector<Program> programs;
-  for (const ExportedFile& f : files) lint_file(f, r, programs);
+  for (const ExportedFile& f : files) lint_file(f, r, programs, options);
   // A split program: the main CALLs every part, and only parts that exist.
   std::set<std::string> names;
   for (const Program& p : programs) names.insert(p.name);
@@ -258,29 +341,16 @@ LintResult lint_fanuc_ls(const std::vector<ExportedFile>& files, const LintOptio
   }
   r.moves = ordered;
 
-  if (options.chain) {  // configuration data recomputed from the joints
-    const Chain& chain = *options.chain;
-    int j23 = 0;
-    if (auto it = options.export_options.settings.find("fanuc.j23_coupling"); it != options.export_options.settings.end())
-      j23 = std::stoi(it->second);
-    auto to_dh = [&](JointVector c) { c[2] += j23 * c[1]; return chain.from_controller(c); };
-    auto to_ctrl = [&](const JointVector& q) { JointVector c = chain.to_controller(q); c[2] -= j23 * c[1]; return c; };
-    std::optional<JointVector> q;
-    for (const LintMove& m : r.moves) {
-      for (const std::string* key : {&m.via, &m.target}) {
-        if (key->empty() || !r.points.count(*key)) continue;
-        const LintPoint& p = r.points[*key];
-        if (p.joint_form) { q = to_dh(p.joints); continue; }
-        if (!q) continue;
-        auto next = track_linear(chain, *q, options.base_T_user_frame * p.pose);
-        if (!next) { q.reset(); continue; }
-        const std::string want = expected_config(chain, *next, boundary_stable(to_ctrl(*next)), options);
-        if (want != p.config && m.type != MoveType::joint)
-          add(r, p.file, p.line, "fanuc.config", "CONFIG '" + p.config + "' but the solution reached along the path is '" + want + "'");
-        q = next;
-      }
-    }
-  }
+  const int j23 = j23_coupling(options.export_options);
+  ConfigurationCheck check{"fanuc-ls", "fanuc.config", nullptr,
+                           [&](const LintPoint& p) { return options.base_T_user_frame * p.pose; },
+                           [](const LintPoint& p) { return p.file; }};
+  if (options.chain)
+    check.dh_of = [&](JointVector c) {
+      c[2] += j23 * c[1];
+      return options.chain->from_controller(c);
+    };
+  check_configuration(r, options, check);
   return r;
 }
 

@@ -19,7 +19,39 @@ std::string upper(std::string s) {
 const std::string kNum = R"((-?[0-9]+(?:\.[0-9]+)?))";
 const std::string kExt = R"(,E1 0\.0,E2 0\.0,E3 0\.0,E4 0\.0,E5 0\.0,E6 0\.0\})";
 
+// KRL keywords and system names no program or point may take (as the exporter's
+// list: the lint checks the writer against the same spec, not its code).
+bool reserved(const std::string& name) {
+  static const std::set<std::string> words{
+      "AND", "ANIN", "ANOUT", "B_AND", "B_NOT", "B_OR", "B_EXOR", "BOOL", "BRAKE", "CASE", "CAST_FROM",
+      "CAST_TO", "CHAR", "CIRC", "CIRC_REL", "CONST", "CONTINUE", "DECL", "DEF", "DEFAULT", "DEFDAT",
+      "DEFFCT", "DELAY", "DIGIN", "DO", "ELSE", "END", "ENDDAT", "ENDFCT", "ENDFOR", "ENDIF",
+      "ENDLOOP", "ENDSWITCH", "ENDWHILE", "ENUM", "EXIT", "EXT", "EXTFCT", "FALSE", "FOR", "GLOBAL",
+      "GOTO", "HALT", "IF", "IMPORT", "INT", "INTERRUPT", "IS", "LIN", "LIN_REL", "LOOP", "MAXIMUM",
+      "MINIMUM", "NOT", "OR", "PRIO", "PTP", "PTP_REL", "PUBLIC", "REAL", "REPEAT", "RESUME",
+      "RETURN", "SEC", "SIGNAL", "STRUC", "SWITCH", "THEN", "TO", "TRIGGER", "TRUE", "UNTIL",
+      "WAIT", "WHEN", "WHILE", "EXOR", "BAS", "E6POS", "E6AXIS", "POS", "AXIS", "FRAME", "C_DIS",
+      "C_PTP", "C_ORI", "C_VEL"};
+  return words.count(upper(name)) > 0;  // KRL is case-insensitive
+}
+
 }  // namespace
+
+namespace detail {
+
+// S = behind + 2 elbow-up + 4 (A5 <= 0); T bit i = A(i+1) < 0.
+std::string kuka_configuration(const Chain& chain, const JointVector& q, const ExportOptions& o) {
+  const bool elbow_inverted = setting(o, "kuka.elbow_polarity", "1") == "-1";
+  const JointVector c = boundary_stable(chain.to_controller(q));
+  const ArmPosture a = arm_posture(chain, q);
+  const int s = (a.behind ? 1 : 0) + ((a.elbow_up != elbow_inverted) ? 2 : 0) + (c[4] <= 0 ? 4 : 0);
+  int t = 0;
+  for (int j = 0; j < 6; ++j)
+    if (c[j] < 0) t |= 1 << j;
+  return std::to_string(s) + "," + std::to_string(t);
+}
+
+}  // namespace detail
 
 LintResult lint_kuka_krl(const std::vector<ExportedFile>& files, const LintOptions& options) {
   LintResult r;
@@ -48,6 +80,7 @@ LintResult lint_kuka_krl(const std::vector<ExportedFile>& files, const LintOptio
     const std::string base = f.name.substr(0, f.name.size() - 4);
     (src ? src_names : dat_names).insert(upper(base));
     if (!is_identifier(base, 24)) add(r, f.name, 0, "kuka.identifier", "'" + base + "' is not a KRL name (letter, then letters, digits, _; at most 24)");
+    if (reserved(base)) add(r, f.name, 0, "kuka.reserved", "program '" + base + "' is a KRL keyword or system name");
     const auto lines = split_lines(f, "\r\n", "kuka", r);
     std::size_t i = 0;
     while (i < lines.size() && !lines[i].text.empty() && lines[i].text[0] == '&') {
@@ -96,6 +129,8 @@ LintResult lint_kuka_krl(const std::vector<ExportedFile>& files, const LintOptio
           continue;
         }
         if (!is_identifier(p.name, 24)) add(r, f.name, ln, "kuka.identifier", "'" + p.name + "' is not a KRL name");
+        if (reserved(p.name))
+          add(r, f.name, ln, "kuka.reserved", "point '" + p.name + "' is a KRL keyword or system name");
         const std::string key = upper(base) + ":" + upper(p.name);
         if (r.points.count(key)) add(r, f.name, ln, "kuka.point-defined", "'" + p.name + "' is declared twice");
         r.points[key] = p;
@@ -153,8 +188,13 @@ LintResult lint_kuka_krl(const std::vector<ExportedFile>& files, const LintOptio
   for (const auto& [prog, moves] : moves_by)
     for (const LintMove& mv : moves)
       for (const std::string* key : {&mv.via, &mv.target})
-        if (!key->empty() && !r.points.count(*key))
+        if (!key->empty() && !r.points.count(*key) && dat_names.count(prog))  // else kuka.pair said it
           add(r, prog + ".src", mv.line, "kuka.point-defined", "'" + key->substr(key->find(':') + 1) + "' is not declared in " + prog + ".dat");
+  std::set<std::string> used;
+  for (const auto& [prog, moves] : moves_by)
+    for (const LintMove& mv : moves) used.insert({mv.via, mv.target});
+  for (const auto& [key, p] : r.points)
+    if (!used.count(key)) add(r, p.file + ".dat", p.line, "kuka.unused", "'" + p.name + "' is declared but never used");
   for (const auto& [prog, calls] : calls_by)
     for (const std::string& c : calls) if (!src_names.count(c)) add(r, prog + ".src", 0, "kuka.call", c + "(): no such program among the files");
   for (const std::string& s : src_names) {
@@ -171,31 +211,11 @@ LintResult lint_kuka_krl(const std::vector<ExportedFile>& files, const LintOptio
   // $TOOL is in KUKA's flange frame (x out of the flange with tool_axis x): back to
   // the modelled flange's.
   r.tool = turn_back.inverse() * r.tool * turn_back;
-  if (options.chain) {
-    const Chain& chain = *options.chain;
-    bool elbow_inverted = false;
-    if (auto it = st.find("kuka.elbow_polarity"); it != st.end()) elbow_inverted = it->second == "-1";
-    const Pose frame = options.base_T_user_frame;
-    std::optional<JointVector> q;
-    for (const LintMove& mv : r.moves)
-      for (const std::string* key : {&mv.via, &mv.target}) {
-        if (key->empty() || !r.points.count(*key)) continue;
-        const LintPoint& p = r.points[*key];
-        if (p.joint_form) { q = chain.from_controller(p.joints); continue; }
-        if (!q) continue;
-        auto next = track_linear(chain, *q, frame * p.pose * turn_back);
-        if (!next) { q.reset(); continue; }
-        const JointVector c = boundary_stable(chain.to_controller(*next));
-        const ArmPosture a = arm_posture(chain, *next);
-        const int s = (a.behind ? 1 : 0) + ((a.elbow_up != elbow_inverted) ? 2 : 0) + (c[4] <= 0 ? 4 : 0);
-        int t = 0;
-        for (int j = 0; j < 6; ++j) if (c[j] < 0) t |= 1 << j;
-        const std::string want = std::to_string(s) + "," + std::to_string(t);
-        if (want != p.config && mv.type != MoveType::joint)
-          add(r, p.file + ".dat", p.line, "kuka.status", "S,T of '" + p.name + "' are " + p.config + " but the solution reached along the path gives " + want);
-        q = next;
-      }
-  }
+  ConfigurationCheck check{"kuka-krl", "kuka.status", nullptr,
+                           [&](const LintPoint& p) { return options.base_T_user_frame * p.pose * turn_back; },
+                           [](const LintPoint& p) { return p.file + ".dat"; }};
+  if (options.chain) check.dh_of = [&](const JointVector& c) { return options.chain->from_controller(c); };
+  check_configuration(r, options, check);
   return r;
 }
 

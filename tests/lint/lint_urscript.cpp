@@ -26,6 +26,8 @@ LintResult lint_urscript(const std::vector<ExportedFile>& files, const LintOptio
     const auto lines = split_lines(f, "\n", "ur", r);
     const std::string first = lines.empty() ? std::string() : std::string(lines[0].text);
     if (lines.empty() || !std::regex_match(first, m, def_re)) { add(r, f.name, 1, "ur.def", "the file must start with 'def name():'"); continue; }
+    if (f.name.size() > 7 && m[1] != f.name.substr(0, f.name.size() - 7))
+      add(r, f.name, 1, "ur.file-name", "program '" + std::string(m[1]) + "' must have the file's name");
     if (lines.back().text != "end") add(r, f.name, lines.back().number, "ur.def", "the program must close with 'end'");
     int point = 0;
     std::vector<std::pair<Vector3, double>> blends;  // TCP position (mm) and r (mm) per move

@@ -7,6 +7,7 @@
 // the path. Its parser also returns the points and moves it read, for round trips.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -53,17 +54,41 @@ struct LintResult {
   std::string report() const;
 };
 
+/// The joint solution a move was written from: DH joint values (rad or mm) of its
+/// target and, for a circular move, of its via point.
+struct MoveJoints {
+  JointVector target;
+  std::optional<JointVector> via;
+};
+
 struct LintOptions {
   /// With a chain (tool included), configuration data is recomputed from the
   /// joints: joint points are solved forward, Cartesian targets of linear and
   /// circular moves are tracked from the previous solution by a local solver.
   const Chain* chain = nullptr;
+  /// With the chain: each move's solution, in execution order (Program::moves).
+  /// Then the configuration data of every Cartesian point, joint-move targets
+  /// included, is recomputed from its own move's solution instead of a tracked one;
+  /// a count or size that does not fit the moves read is a "lint.joints" finding.
+  std::vector<MoveJoints> move_joints;
   /// The exporter settings the files were written with (polarities, limits).
   ExportOptions export_options;
   /// The user frame in the robot base frame, for formats that only name it by
   /// number (FANUC UF, KUKA BASE_DATA); files that state it use their own.
   Pose base_T_user_frame = Pose::Identity();
 };
+
+/// Every rule the lint of `format` can report, e.g. "fanuc.line-count" (sorted);
+/// empty for an unknown format. The "lint.*" findings about the lint's own input
+/// are not among them.
+const std::vector<std::string>& lint_rules(std::string_view format);
+
+/// The configuration data that DH joints `q` (rad) on `chain` give, as
+/// LintPoint::config holds it: FANUC "F U T, 0, 0, 0", ABB "cf1,cf4,cf6,cfx",
+/// KUKA "S,T"; "" for a format without configuration data (urscript) or unknown.
+/// The polarity settings of `options` apply.
+std::string configuration_text(std::string_view format, const Chain& chain, const JointVector& q,
+                               const ExportOptions& options);
 
 /// Lints the files of one export in the format `format` ("fanuc-ls", "abb-rapid",
 /// "kuka-krl", "urscript"). An unknown format gives one finding "lint.format".

@@ -3,6 +3,7 @@
 // identifier checks and the local solver that tracks a joint solution along a
 // linear move.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -38,5 +39,25 @@ void add(LintResult& r, const std::string& file, int line, std::string rule, std
 /// from `seed` along the straight line from forward_kinematics(seed) in small
 /// steps, as a controller moves linearly. nullopt when the solver loses the path.
 std::optional<JointVector> track_linear(const Chain& chain, const JointVector& seed, const Pose& target);
+
+/// The exporter setting `key`, or `fallback` when the files were written without it.
+std::string setting(const ExportOptions& o, const std::string& key, const std::string& fallback);
+
+std::string fanuc_configuration(const Chain& chain, const JointVector& q, const ExportOptions& o);
+std::string abb_configuration(const Chain& chain, const JointVector& q, const ExportOptions& o);
+std::string kuka_configuration(const Chain& chain, const JointVector& q, const ExportOptions& o);
+
+/// How one format's points enter the configuration check.
+struct ConfigurationCheck {
+  std::string format, rule;
+  std::function<JointVector(const JointVector&)> dh_of;      ///< a joint point's values -> DH joints
+  std::function<Pose(const LintPoint&)> base_T_tool;         ///< a Cartesian point in the robot base frame
+  std::function<std::string(const LintPoint&)> file_of;      ///< the file a finding names
+};
+
+/// Recomputes the configuration data of the Cartesian points of `r.moves` (needs
+/// options.chain): from options.move_joints when given, for every point; otherwise
+/// from a solution tracked from the last joint point, for linear and circular moves.
+void check_configuration(LintResult& r, const LintOptions& options, const ConfigurationCheck& check);
 
 }  // namespace ukms::lint::detail

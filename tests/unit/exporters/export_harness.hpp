@@ -36,20 +36,35 @@ inline ExportOptions fixed_time(ExportOptions o = {}) {
   return o;
 }
 
-/// Exports and lints (with the chain, so configuration data is recomputed); the
-/// test fails with the lint's report when a rule is broken.
+/// Each move's solution, for LintOptions::move_joints.
+inline std::vector<lint::MoveJoints> move_joints(const Program& program) {
+  std::vector<lint::MoveJoints> out;
+  for (const ProgramMove& m : program.moves) out.push_back({m.joints, m.via_joints});
+  return out;
+}
+
+/// Lints `files` of `program` with the chain and each move's solution, so the
+/// configuration data of every Cartesian point is recomputed.
+inline lint::LintResult lint_program_files(const std::string& id, const Program& program,
+                                           const ExportOptions& options, const std::vector<ExportedFile>& files) {
+  const Chain chain = program_chain(program);
+  lint::LintOptions lo;
+  lo.chain = &chain;
+  lo.move_joints = move_joints(program);
+  lo.export_options = options;
+  lo.base_T_user_frame = program.base_T_user_frame;
+  return lint::lint_files(id, files, lo);
+}
+
+/// Exports and lints (lint_program_files); the test fails with the lint's report
+/// when a rule is broken.
 inline std::vector<ExportedFile> export_linted(const std::string& id, const Program& program,
                                                const ExportOptions& options, lint::LintResult* parsed = nullptr) {
   const Exporter* e = exporter_registry().exporter(id);
   REQUIRE(e != nullptr);
   auto files = e->write(program, options);
   REQUIRE_MESSAGE(files.has_value(), id << ": " << (files ? "" : files.error().message));
-  const Chain chain = program_chain(program);
-  lint::LintOptions lo;
-  lo.chain = &chain;
-  lo.export_options = options;
-  lo.base_T_user_frame = program.base_T_user_frame;
-  lint::LintResult r = lint::lint_files(id, *files, lo);
+  lint::LintResult r = lint_program_files(id, program, options, *files);
   CHECK_MESSAGE(r.ok(), id << " lint:\n" << r.report());
   if (parsed) *parsed = std::move(r);
   return *files;

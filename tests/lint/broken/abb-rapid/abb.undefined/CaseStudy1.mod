@@ -19,11 +19,11 @@ MODULE CaseStudy1
         ! approach the cube edge
         MoveAbsJ jP1 \NoEOffs, vUkms1000, fine, tool0;
         MoveL pP2, vUkms250, z10, tool0;
-        MoveL pP33, vUkms250, z10, tool0;
+        MoveL pP3, vUkms250, z10, tool0;
         MoveL pP4, vUkms250, z10, tool0;
         MoveL pP5, vUkms250, z10, tool0;
         MoveL pP6, vUkms250, fine, tool0;
         ! back home
-        MoveAbsJ jHome \NoEOffs, vUkms500, fine, tool0;
+        MoveAbsJ jHomeX \NoEOffs, vUkms500, fine, tool0;
     ENDPROC
 ENDMODULE

@@ -1,4 +1,4 @@
-/PROG  CASESTUDY
+/PROG  CASESTUD
 /ATTR
 OWNER		= MNEDITOR;
 COMMENT		= "CaseStudy1";
@@ -16,7 +16,7 @@ TCD:  STACK_SIZE	= 0,
       BUSY_LAMP_OFF	= 0,
       ABORT_REQUEST	= 0,
       PAUSE_REQUEST	= 0;
-DEFAULT_GROUP	= 1,*,*,*,*;
+DEFAULT_GROUP	= 1,*,*,*;
 CONTROL_CODE	= 00000000 00000000;
 /MN
    1:  UFRAME_NUM=1 ;
@@ -36,15 +36,15 @@ CONTROL_CODE	= 00000000 00000000;
 /POS
 P[1:"Home"]{
    GP1:
-	UF : 1, UT : 1,		CONFIG : 'F U T, 0, 0, 0',
-	X =  1688.000  mm,	Y =     0.000  mm,	Z =  2075.000  mm,
-	W =     0.000 deg,	P =    90.000 deg,	R =     0.000 deg
+	UF : 1, UT : 1,
+	J1=     0.000 deg,	J2=    90.000 deg,	J3=     0.000 deg,
+	J4=     0.000 deg,	J5=     0.000 deg,	J6=     0.000 deg
 };
 P[2:"P1"]{
    GP1:
-	UF : 1, UT : 1,		CONFIG : 'F D T, 0, 0, 0',
-	X =  1399.505  mm,	Y =  -650.252  mm,	Z =   875.503  mm,
-	W =  -180.000 deg,	P =    45.000 deg,	R =   -89.999 deg
+	UF : 1, UT : 1,
+	J1=   -29.496 deg,	J2=  -120.826 deg,	J3=   175.657 deg,
+	J4=    58.477 deg,	J5=   133.780 deg,	J6=   -80.217 deg
 };
 P[3:"P2"]{
    GP1:
