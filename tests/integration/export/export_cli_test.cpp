@@ -7,11 +7,15 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "shell_command.hpp"
+#include "ukms/export/program_check.hpp"
 #include "ukms/io/atomic_file.hpp"
+#include "ukms/io/cell_file.hpp"
+#include "ukms/io/cell_path.hpp"
 #include "ukms_lint/lint.hpp"
 
 namespace {
@@ -38,10 +42,42 @@ fs::path scratch(const std::string& name) {
 
 const char* kFormats[] = {"fanuc-ls", "abb-rapid", "kuka-krl", "urscript"};
 
+const ukms::Registry& plugins() {
+  static ukms::Registry* registry = [] {
+    auto* r = new ukms::Registry();  // lives until exit, as the solvers it holds
+    ukms::PluginSearch search;
+    search.directories = {UKMS_PLUGIN_DIR};
+    search.default_locations = false;
+    r->discover(search);
+    return r;
+  }();
+  return *registry;
+}
+
+// The program `ukms export` writes for the cell's one path, solved as the CLI does.
+ukms::Program cell_program(const char* name) {
+  auto c = ukms::load_work_cell(cell(name), plugins());
+  REQUIRE_MESSAGE(c.has_value(), (c ? std::string() : c.error().message));
+  REQUIRE(c->paths.size() == 1);
+  auto program = ukms::make_program(*c, c->paths[0], plugins());
+  REQUIRE_MESSAGE(program.has_value(), (program ? std::string() : program.error().message));
+  return std::move(*program);
+}
+
+std::vector<ukms::ExportedFile> read_export(const fs::path& dir) {
+  std::vector<ukms::ExportedFile> files;
+  for (const auto& f : fs::directory_iterator(dir))
+    files.push_back({f.path().filename().string(), *ukms::read_file(f.path())});
+  std::sort(files.begin(), files.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  return files;
+}
+
 }  // namespace
 
 TEST_CASE("ukms export: case study 1 in every format passes the lint and equals its golden files") {
   const bool update = std::getenv("UKMS_UPDATE_GOLDEN") != nullptr;
+  const ukms::Program program = cell_program("case_study_1.yaml");
+  std::set<std::string> exported;  // every golden file an export matches
   for (const char* format : kFormats)
     for (bool cartesian : {false, true}) {
       CAPTURE(format);
@@ -50,15 +86,22 @@ TEST_CASE("ukms export: case study 1 in every format passes the lint and equals 
       const Run r = run(cell("case_study_1.yaml") + " --format " + format + " -o " + out.string() +
                         " --timestamp '2024-01-01 12:00:00'" + (cartesian ? " --cartesian" : ""));
       REQUIRE_MESSAGE(r.code == 0, r.output);
-      std::vector<ukms::ExportedFile> files;
-      for (const auto& f : fs::directory_iterator(out)) files.push_back({f.path().filename().string(), *ukms::read_file(f.path())});
+      const std::vector<ukms::ExportedFile> files = read_export(out);
       REQUIRE(!files.empty());
-      const ukms::lint::LintResult lint = ukms::lint::lint_files(format, files);
+      // With the chain and each move's solution: configuration data recomputed.
+      const ukms::Chain chain = ukms::program_chain(program);
+      ukms::lint::LintOptions o;
+      o.chain = &chain;
+      o.export_options.cartesian = cartesian;
+      o.base_T_user_frame = program.base_T_user_frame;
+      for (const ukms::ProgramMove& m : program.moves) o.move_joints.push_back({m.joints, m.via_joints});
+      const ukms::lint::LintResult lint = ukms::lint::lint_files(format, files, o);
       CHECK_MESSAGE(lint.ok(), lint.report());
       CHECK(lint.moves.size() == 7);
       const fs::path golden = fs::path(UKMS_SOURCE_DIR) / "tests/golden/cells" / format /
                               (std::string("case_study_1") + (cartesian ? "_cartesian" : ""));
       for (const ukms::ExportedFile& f : files) {
+        exported.insert((golden / f.name).lexically_normal().string());
         if (update) {
           fs::create_directories(golden);
           REQUIRE(ukms::write_file_atomically(golden / f.name, f.content));
@@ -69,23 +112,26 @@ TEST_CASE("ukms export: case study 1 in every format passes the lint and equals 
         CHECK(*g == f.content);
       }
     }
+  // A golden file no export writes any more is stale.
+  for (const auto& f : fs::recursive_directory_iterator(fs::path(UKMS_SOURCE_DIR) / "tests/golden/cells"))
+    if (f.is_regular_file())
+      CHECK_MESSAGE(exported.count(f.path().lexically_normal().string()) == 1, "stale golden " << f.path().string());
 }
 
-TEST_CASE("ukms export: case study 2 either exports lint-clean or names the move that cannot run") {
+TEST_CASE("ukms export: case study 2 is refused in every format, naming the move that crosses the wrist singularity") {
+  // The cell's move 2 is linear from home (theta5 = 0): no controller can run it, so
+  // nothing is exported. Pinned exactly: a change of outcome must be a decision.
+  const std::string expected =
+      "ukms export: path 'four points': path 'four points' cannot be exported: it does not run as programmed:\n"
+      "  move 2 (to 'T2'): wrist singularity crossed at 0.0% of the move: joints 4 and 6 align (theta5 passes 0); "
+      "joint 4 would jump by 90.00 deg (change the path or use a joint move)\n";
   for (const char* format : kFormats) {
     CAPTURE(format);
     const fs::path out = scratch(std::string("cs2-") + format);
     const Run r = run(cell("case_study_2.yaml") + " --format " + format + " -o " + out.string());
-    if (r.code == 0) {
-      std::vector<ukms::ExportedFile> files;
-      for (const auto& f : fs::directory_iterator(out)) files.push_back({f.path().filename().string(), *ukms::read_file(f.path())});
-      const ukms::lint::LintResult lint = ukms::lint::lint_files(format, files);
-      CHECK_MESSAGE(lint.ok(), lint.report());
-    } else {
-      CHECK(r.code == 3);
-      CHECK(r.output.find("move ") != std::string::npos);
-      CHECK_FALSE(fs::exists(out));  // nothing written
-    }
+    CHECK(r.code == 3);
+    CHECK(r.output == expected);
+    CHECK_FALSE(fs::exists(out));  // nothing written
   }
 }
 

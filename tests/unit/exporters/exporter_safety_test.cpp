@@ -139,12 +139,24 @@ TEST_CASE("exporters: tool and user frame, and the poses read back in the user f
       CHECK(files[0].content.find("UFRAME_NUM=2 ;") != std::string::npos);
       CHECK(files[0].content.find("UF : 2, UT : 3,") != std::string::npos);
     }
-    for (const lint::LintMove& m : parsed.moves) {
-      const lint::LintPoint& pt = parsed.points.at(m.target);
+    // FANUC names the user frame by number only: its points must be in that frame,
+    // to the printed 0.001 mm. The others state the frame (printed too, so 2e-3).
+    const Pose user_T_base = p.base_T_user_frame.inverse();
+    int cartesian_points = 0;
+    for (std::size_t i = 0; i < parsed.moves.size(); ++i) {
+      const lint::LintPoint& pt = parsed.points.at(parsed.moves[i].target);
       if (pt.joint_form) continue;
-      CHECK(pose_distance(parsed.user_frame * pt.pose, p.moves[&m - parsed.moves.data()].base_T_target).position_mm <
-            (id == "fanuc-ls" ? 1e9 : 2e-3));
+      ++cartesian_points;
+      const Pose& base_T_target = p.moves[i].base_T_target;
+      if (id == "fanuc-ls") {
+        const Pose want = user_T_base * base_T_target;
+        CHECK((pt.pose.translation() - want.translation()).cwiseAbs().maxCoeff() < 0.0005 + 1e-9);
+        CHECK(pose_distance(pt.pose, want).orientation_rad < 3 * deg_to_rad(0.0005));
+      } else {
+        CHECK(pose_distance(parsed.user_frame * pt.pose, base_T_target).position_mm < 2e-3);
+      }
     }
+    CHECK(cartesian_points == 5);
   }
   // KUKA with tool_axis x: $TOOL is in KUKA's flange frame (x out of the flange), as
   // the lint reads it back; before, it came out turned by Ry(-90) in the model's.

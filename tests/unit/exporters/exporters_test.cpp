@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "case_study_programs.hpp"
@@ -16,30 +17,57 @@ std::vector<std::pair<std::string, Program>> case_studies() {
   return {{"case_study_1", case_study_1_program()}, {"case_study_2", case_study_2_program()}};
 }
 
-// Poses and joints read back equal the program within the printed precision.
-void check_round_trip(const std::string& id, const Program& program, const lint::LintResult& parsed,
-                      bool cartesian) {
-  REQUIRE(parsed.moves.size() == program.moves.size());
+// Half a unit of the last printed digit, per format: position (mm, per coordinate),
+// joints (rad, controller values) and orientation (rad, rotation angle; three
+// rounded Euler angles add up).
+struct Printed {
+  double mm, joint_rad, orientation_rad;
+};
+
+Printed printed_precision(const std::string& id) {
+  constexpr double eps = 1e-9;
+  if (id == "fanuc-ls") return {0.0005 + eps, deg_to_rad(0.0005) + eps, 3 * deg_to_rad(0.0005)};  // 3 decimals
+  if (id == "kuka-krl") return {0.0005 + eps, deg_to_rad(0.00005) + eps, 3 * deg_to_rad(0.00005)};  // 3 / 4
+  if (id == "abb-rapid") return {0.0005 + eps, deg_to_rad(0.00005) + eps, 4e-8};  // quaternion 8 decimals
+  return {0.0005 + eps, 5e-7 + eps, 2e-6};  // urscript: metres and rad, 6 decimals
+}
+
+// What differs between the program and what the lint read back, beyond the printed
+// precision; joint moves must come back in joint form unless written Cartesian, and
+// every other move Cartesian.
+std::vector<std::string> round_trip_problems(const std::string& id, const Program& program,
+                                             const lint::LintResult& parsed, bool cartesian) {
+  std::vector<std::string> problems;
+  if (parsed.moves.size() != program.moves.size()) return {"the move count differs"};
   const Chain chain = program_chain(program);
   const Pose user_T_base = program.base_T_user_frame.inverse();
+  const Printed tol = printed_precision(id);
   for (std::size_t i = 0; i < program.moves.size(); ++i) {
     const ProgramMove& m = program.moves[i];
     const lint::LintMove& lm = parsed.moves[i];
-    CAPTURE(id);
-    CAPTURE(i);
-    CHECK(lm.type == m.type);
+    const std::string at = "move " + std::to_string(i + 1) + ": ";
+    if (lm.type != m.type) problems.push_back(at + "another move type");
     const lint::LintPoint& p = parsed.points.at(lm.target);
+    if (p.joint_form != (m.type == MoveType::joint && !cartesian))
+      problems.push_back(at + (p.joint_form ? "joint form" : "Cartesian") + " where the mode wants the other");
     if (p.joint_form) {
-      CHECK((m.type == MoveType::joint && !cartesian));
-      JointVector c = chain.to_controller(m.joints);
-      // Printed with 3 (FANUC), 4 (ABB, KUKA) or 6 (UR, rad) decimals.
-      CHECK((p.joints - c).cwiseAbs().maxCoeff() < deg_to_rad(0.0006));
+      const JointVector c = chain.to_controller(m.joints);
+      if ((p.joints - c).cwiseAbs().maxCoeff() > tol.joint_rad) problems.push_back(at + "joints differ");
     } else {
-      const PoseDistance d = pose_distance(p.pose, user_T_base * m.base_T_target);
-      CHECK(d.position_mm < 0.0006 * (id == "urscript" ? 2.0 : 1.0));
-      CHECK(d.orientation_rad < deg_to_rad(0.0006) * 2);
+      const Pose want = user_T_base * m.base_T_target;
+      if ((p.pose.translation() - want.translation()).cwiseAbs().maxCoeff() > tol.mm)
+        problems.push_back(at + "position differs");
+      if (pose_distance(p.pose, want).orientation_rad > tol.orientation_rad)
+        problems.push_back(at + "orientation differs");
     }
   }
+  return problems;
+}
+
+void check_round_trip(const std::string& id, const Program& program, const lint::LintResult& parsed,
+                      bool cartesian) {
+  CAPTURE(id);
+  for (const std::string& problem : round_trip_problems(id, program, parsed, cartesian)) FAIL_CHECK(problem);
 }
 
 std::string golden_dir(const std::string& id, const std::string& study, bool cartesian) {
@@ -60,8 +88,42 @@ TEST_CASE("exporters: both case studies in every format pass the lint and read b
       }
 }
 
+TEST_CASE("exporters: the round trip tells joint form from Cartesian both ways") {
+  // A joint move written Cartesian, or a joint-form point where the mode wants a
+  // Cartesian one, must fail the round trip: read each export back in the other mode.
+  const Program program = case_study_1_program();
+  for (const std::string& id : exporter_ids())
+    for (bool cartesian : {false, true}) {
+      CAPTURE(id);
+      CAPTURE(cartesian);
+      ExportOptions o = fixed_time();
+      o.cartesian = cartesian;
+      lint::LintResult parsed;
+      export_linted(id, program, o, &parsed);
+      CHECK(round_trip_problems(id, program, parsed, cartesian).empty());
+      const auto wrong = round_trip_problems(id, program, parsed, !cartesian);
+      CHECK(wrong.size() == 3);  // home, P1 and home again are joint moves
+      for (const std::string& w : wrong) CHECK(w.find("where the mode wants the other") != std::string::npos);
+    }
+}
+
+TEST_CASE("exporters: the round trip sees a position off by more than the printed precision") {
+  const Program program = case_study_1_program();
+  for (const std::string& id : exporter_ids()) {
+    CAPTURE(id);
+    lint::LintResult parsed;
+    export_linted(id, program, fixed_time(), &parsed);
+    lint::LintPoint& p = parsed.points.at(parsed.moves[3].target);
+    REQUIRE_FALSE(p.joint_form);
+    p.pose.translation().y() += 0.001;  // one unit of the last digit, beyond half of one
+    const auto problems = round_trip_problems(id, program, parsed, false);
+    CHECK(problems == std::vector<std::string>{"move 4: position differs"});
+  }
+}
+
 TEST_CASE("exporters: golden files, byte for byte (set UKMS_UPDATE_GOLDEN=1 to rewrite them)") {
   const bool update = std::getenv("UKMS_UPDATE_GOLDEN") != nullptr;
+  std::set<std::string> exported;  // every golden file a test export matches
   for (const auto& [study, program] : case_studies())
     for (const std::string& id : exporter_ids())
       for (bool cartesian : {false, true}) {
@@ -72,6 +134,7 @@ TEST_CASE("exporters: golden files, byte for byte (set UKMS_UPDATE_GOLDEN=1 to r
         for (const ExportedFile& f : files) {
           const std::string path = dir + "/" + f.name;
           CAPTURE(path);
+          exported.insert(std::filesystem::path(path).lexically_normal().string());
           if (update) {
             std::filesystem::create_directories(dir);
             REQUIRE(write_file_atomically(path, f.content));
@@ -82,6 +145,11 @@ TEST_CASE("exporters: golden files, byte for byte (set UKMS_UPDATE_GOLDEN=1 to r
           CHECK(*golden == f.content);
         }
       }
+  // A golden file no export writes any more (a renamed program, a dropped mode) is stale.
+  for (const std::string& id : exporter_ids())
+    for (const auto& f : std::filesystem::recursive_directory_iterator(std::string(UKMS_SOURCE_DIR) + "/tests/golden/" + id))
+      if (f.is_regular_file())
+        CHECK_MESSAGE(exported.count(f.path().lexically_normal().string()) == 1, "stale golden file " << f.path().string());
 }
 
 TEST_CASE("exporters: the date is the only thing that changes between two exports") {
