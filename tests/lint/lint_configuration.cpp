@@ -15,6 +15,11 @@ std::string configuration_text(std::string_view format, const Chain& chain, cons
 }
 
 namespace detail {
+namespace {
+// Positions are printed to 0.001 mm (half of it per coordinate, in the point and in
+// a stated frame), angles to 0.001 deg or finer.
+constexpr double kReachMm = 0.003, kReachRad = 5e-5;
+}  // namespace
 
 std::string setting(const ExportOptions& o, const std::string& key, const std::string& fallback) {
   auto it = o.settings.find(key);
@@ -47,6 +52,15 @@ void check_configuration(LintResult& r, const LintOptions& options, const Config
         if (!solution || solution->size() != static_cast<Eigen::Index>(chain.dof())) {
           add(r, check.file_of(p), p.line, "lint.joints",
               "no solution of the chain's size for move " + std::to_string(i + 1));
+          continue;
+        }
+        // Flags of a solution that does not reach the written pose would say nothing:
+        // the solutions must belong to these files (to the printed precision).
+        const PoseDistance d = pose_distance(forward_kinematics(chain, *solution), check.base_T_tool(p));
+        if (d.position_mm > kReachMm || d.orientation_rad > kReachRad) {
+          add(r, check.file_of(p), p.line, "lint.joints",
+              "move " + std::to_string(i + 1) + "'s solution is " + std::to_string(d.position_mm) + " mm, " +
+                  std::to_string(d.orientation_rad) + " rad from point '" + p.name + "'");
           continue;
         }
       } else if (q) {

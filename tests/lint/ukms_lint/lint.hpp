@@ -69,7 +69,8 @@ struct LintOptions {
   /// With the chain: each move's solution, in execution order (Program::moves).
   /// Then the configuration data of every Cartesian point, joint-move targets
   /// included, is recomputed from its own move's solution instead of a tracked one;
-  /// a count or size that does not fit the moves read is a "lint.joints" finding.
+  /// a count or size that does not fit the moves read, or a solution that does not
+  /// reach its point (0.003 mm, 5e-5 rad), is a "lint.joints" finding.
   std::vector<MoveJoints> move_joints;
   /// The exporter settings the files were written with (polarities, limits).
   ExportOptions export_options;

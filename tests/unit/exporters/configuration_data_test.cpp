@@ -81,6 +81,14 @@ TEST_CASE("lint: move solutions that do not fit the moves read are reported, not
   o.move_joints = move_joints(p);
   o.move_joints.pop_back();
   CHECK(lint::lint_files("abb-rapid", *files, o).has("lint.joints"));
+  // Solutions of another program: their flags would be compared with the wrong pose.
+  o.move_joints = move_joints(p);
+  o.move_joints[3].target[0] += deg_to_rad(1.0);
+  const lint::LintResult r = lint::lint_files("abb-rapid", *files, o);
+  CHECK_MESSAGE(r.has("lint.joints"), r.report());
+  CHECK(r.report().find("move 4's solution is ") != std::string::npos);
+  o.move_joints = move_joints(p);
+  CHECK(lint::lint_files("abb-rapid", *files, o).ok());
 }
 
 TEST_CASE("exporters: IK of each Cartesian target, restricted to its written configuration, gives the move's joints") {
