@@ -36,7 +36,7 @@ void cross_check(const char* name, const Chain& chain, std::uint64_t seed) {
   all.orientation_tolerance_rad = 1e-9;
   IkOptions nearest = all;
   nearest.mode = IkOptions::Mode::nearest;
-  int compared = 0, matched = 0, numeric_total = 0, skipped_singular = 0;
+  int compared = 0, matched = 0, numeric_total = 0, skipped_singular = 0, generic = 0, complete = 0;
   for (int k = 0; k < kTargets; ++k) {
     const Pose target = forward_kinematics(chain, random_joints(chain, rng));
     const IkResult analytic = gpf.solve(chain, target);
@@ -49,30 +49,48 @@ void cross_check(const char* name, const Chain& chain, std::uint64_t seed) {
     }
     all.random_seed = nearest.random_seed = static_cast<std::uint64_t>(k) + 1;
     nearest.seed = random_joints(chain, rng);
-    for (const IkResult& r : {numeric.solve(chain, target, all), numeric.solve(chain, target, nearest)}) {
-      REQUIRE(r.status == IkStatus::ok);
-      for (const IkSolution& s : r.solutions) {
+    const IkResult from_all = numeric.solve(chain, target, all);
+    // Generic target: all mode should find every GPF solution. It misses some on a few
+    // targets (small basins: target 23 of IRB6400 gives 1 of 8 in 61 searches, 6 in 1001).
+    if (from_all.solutions.size() == analytic.solutions.size()) ++complete;
+    std::vector<int> matches_per_gpf(analytic.solutions.size(), 0);
+    const IkResult from_nearest = numeric.solve(chain, target, nearest);
+    for (const IkResult* r : {&from_all, &from_nearest}) {
+      REQUIRE(r->status == IkStatus::ok);
+      for (const IkSolution& s : r->solutions) {
         ++numeric_total;
         double best = 1e9;
-        const IkSolution* twin = nullptr;
-        for (const IkSolution& a : analytic.solutions) {
-          const double gap = turn_free_gap(chain, s.joints, a.joints);
+        std::size_t twin = 0;
+        for (std::size_t i = 0; i < analytic.solutions.size(); ++i) {
+          const double gap = turn_free_gap(chain, s.joints, analytic.solutions[i].joints);
           if (gap < best) {
             best = gap;
-            twin = &a;
+            twin = i;
           }
         }
         ++compared;
         INFO(name << ", target " << k << ", numeric solution off every GPF solution by " << best << " rad");
         CHECK(best < 1e-6);
-        if (best < 1e-6 && twin && s.configuration.same_branch(twin->configuration)) ++matched;
+        if (best < 1e-6 && s.configuration.same_branch(analytic.solutions[twin].configuration)) {
+          ++matched;
+          if (r == &from_all) ++matches_per_gpf[twin];
+        }
       }
     }
+    for (std::size_t i = 0; i < matches_per_gpf.size(); ++i) {
+      INFO(name << ", target " << k << ", GPF solution " << i + 1 << " matched by " << matches_per_gpf[i]
+                << " numeric solutions of all mode");
+      CHECK(matches_per_gpf[i] <= 1);  // never two numeric solutions for one GPF solution
+    }
+    ++generic;
   }
-  MESSAGE(std::string(name) << ": target seed " << seed << ", " << compared << " numeric solutions compared, " << matched
-               << " equal to a GPF solution with the same A, E, W; " << skipped_singular << " singular targets skipped");
+  MESSAGE(std::string(name) << ": target seed " << seed << ", " << compared << " numeric solutions compared, "
+                            << matched << " equal to a GPF solution with the same A, E, W; " << skipped_singular
+                            << " singular targets skipped; all mode found every GPF solution on " << complete
+                            << " of " << generic << " targets");
   CHECK(matched == compared);
-  CHECK(compared > kTargets);  // "all" mode finds several solutions per target
+  CHECK(generic >= kTargets / 2);  // the per-target checks above ran on most targets
+  CHECK(complete >= generic * 97 / 100);
 }
 
 }  // namespace
