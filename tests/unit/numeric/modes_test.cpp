@@ -280,6 +280,10 @@ TEST_CASE("options out of range are invalid_input, naming the field") {
       {"no solutions wanted", [](IkOptions& o) { o.max_solutions = 0; }, "max_solutions"},
       {"negative orientation weight", [](IkOptions& o) { o.orientation_weight_mm = -1; }, "orientation_weight_mm"},
       {"weights of the wrong size", [](IkOptions& o) { o.joint_weights = {1, 1}; }, "joint_weights"},
+      {"negative distinct distance", [](IkOptions& o) { o.distinct_solution_distance = -1e-3; },
+       "distinct_solution_distance"},
+      {"NaN time budget", [](IkOptions& o) { o.time_budget_s = std::nan(""); }, "time_budget_s"},
+      {"a negative weight", [](IkOptions& o) { o.joint_weights = {1, 1, -1, 1, 1, 1}; }, "joint_weights[2]"},
   };
   for (const Case& c : cases) {
     IkOptions o;
@@ -292,7 +296,7 @@ TEST_CASE("options out of range are invalid_input, naming the field") {
   }
 }
 
-TEST_CASE("joint weights and a seed outside the limits") {
+TEST_CASE("a seed outside the limits is placed inside them, and so is the answer") {
   NumericPlugin p;
   const Chain chain = iiwa14();
   const Pose target = forward_kinematics(chain, joints_deg({10, 40, -20, -60, 30, 50, 0}));
@@ -301,4 +305,26 @@ TEST_CASE("joint weights and a seed outside the limits") {
   const IkResult r = p.solver->solve(chain, target, o);
   REQUIRE(r.status == IkStatus::ok);
   CHECK(chain.first_joint_outside_limits(r.solutions[0].joints) < 0);
+}
+
+TEST_CASE("joint_weights: all mode lists first the solution nearest the seed by the weighted distance") {
+  NumericPlugin p;
+  const Chain chain = iiwa14();  // redundant: the solutions differ in every joint
+  const Pose target = forward_kinematics(chain, joints_deg({10, 40, -20, -60, 30, 50, 0}));
+  IkOptions o = reproducible(IkOptions::Mode::all);
+  o.max_restarts = 40;
+  o.seed = joints_deg({60, 0, 0, 0, 0, 0, 0});
+  const IkResult plain = p.solver->solve(chain, target, o);
+  o.joint_weights = {1000, 1, 1, 1, 1, 1, 1};  // joint 1 should move least
+  const IkResult weighted = p.solver->solve(chain, target, o);
+  REQUIRE(plain.status == IkStatus::ok);
+  REQUIRE(weighted.status == IkStatus::ok);
+  REQUIRE(weighted.solutions.size() > 1);
+  for (const IkSolution& s : weighted.solutions)
+    CHECK(joint_distance(weighted.solutions[0].joints, *o.seed, o.joint_weights) <=
+          joint_distance(s.joints, *o.seed, o.joint_weights));
+  const double moved_plain = std::abs(plain.solutions[0].joints[0] - (*o.seed)[0]);
+  const double moved_weighted = std::abs(weighted.solutions[0].joints[0] - (*o.seed)[0]);
+  MESSAGE("iiwa14: joint 1 moves " << moved_plain << " rad unweighted, " << moved_weighted << " rad weighted 1000");
+  CHECK(moved_weighted < moved_plain);
 }
