@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "scratch_dir.hpp"
 
@@ -46,6 +47,7 @@ Run run_ukms(const std::string& args) {
 
 const std::string kCaseOne = std::string(UKMS_SOURCE_DIR) + "/examples/case_study_1.yaml";
 const std::string kArcMate = std::string(UKMS_SOURCE_DIR) + "/tests/data/cli_kinematics/arcmate120il.yaml";
+const std::string kIrbNumeric = std::string(UKMS_SOURCE_DIR) + "/tests/data/cli_kinematics/irb6400_numeric.yaml";
 const std::string kTwoRobots = std::string(UKMS_SOURCE_DIR) + "/tests/data/cli_kinematics/two_robots.yaml";
 
 double angle_diff_deg(double a, double b) { return std::abs(std::remainder(a - b, 360.0)); }
@@ -171,6 +173,53 @@ TEST_CASE("ik --searches: the numeric solver makes exactly N searches, and the s
   const Run second = run_ukms(args);
   CHECK(second.out == first.out);
   CHECK(second.err == first.err);
+}
+
+// Each numeric solution equals one GPF solution (joints within 1e-3 deg, same A, E, W),
+// and each GPF solution is matched once: the eight of Table 5.3.
+namespace {
+void check_same_solutions(const json& numeric, const json& gpf) {
+  REQUIRE(gpf["solutions"].size() == 8);
+  REQUIRE(numeric["solutions"].size() == 8);
+  std::vector<int> matched(8, 0);
+  for (const json& s : numeric["solutions"]) {
+    for (std::size_t i = 0; i < 8; ++i) {
+      const json& g = gpf["solutions"][i];
+      bool same = s["config"] == g["config"];
+      for (std::size_t k = 0; k < 6; ++k)
+        same = same && angle_diff_deg(s["joints"][k].get<double>(), g["joints"][k].get<double>()) <= 1e-3;
+      if (same) ++matched[i];
+    }
+  }
+  CHECK(matched == std::vector<int>(8, 1));
+}
+}  // namespace
+
+TEST_CASE("ik --solver numeric on a GPF cell: the numeric solver answers with the GPF solver's eight") {
+  const std::string args = "ik " + kCaseOne + " --pose 1399.5 -650.25 875.5 -135 0 90 --json";
+  const Run gpf = run_ukms(args);
+  const Run numeric = run_ukms(args + " --solver numeric --searches 300");
+  CAPTURE(numeric.err);
+  REQUIRE(gpf.code == 0);
+  REQUIRE(numeric.code == 0);
+  CHECK(gpf.parsed()["solver"] == "gpf");
+  CHECK(numeric.parsed()["solver"] == "numeric");
+  CHECK(numeric.parsed()["status"] == "ok");
+  check_same_solutions(numeric.parsed(), gpf.parsed());
+}
+
+TEST_CASE("a cell that pins numeric for its GPF robot: ik uses it without --solver") {
+  const std::string pose = " --pose 1399.5 -650.25 875.5 -135 0 90 --json";
+  const Run pinned = run_ukms("ik " + kIrbNumeric + pose + " --searches 300");
+  const Run gpf = run_ukms("ik " + kCaseOne + pose);
+  CAPTURE(pinned.err);
+  REQUIRE(pinned.code == 0);
+  REQUIRE(gpf.code == 0);
+  CHECK(pinned.parsed()["solver"] == "numeric");
+  check_same_solutions(pinned.parsed(), gpf.parsed());
+  const Run overridden = run_ukms("ik " + kIrbNumeric + pose + " --solver gpf");
+  REQUIRE(overridden.code == 0);
+  CHECK(overridden.parsed()["solver"] == "gpf");  // the user's run-time choice wins over the pin
 }
 
 TEST_CASE("exit codes and messages") {
