@@ -50,8 +50,10 @@ void cross_check(const char* name, const Chain& chain, std::uint64_t seed) {
     all.random_seed = nearest.random_seed = static_cast<std::uint64_t>(k) + 1;
     nearest.seed = random_joints(chain, rng);
     const IkResult from_all = numeric.solve(chain, target, all);
-    // Generic target: all mode should find every GPF solution. It misses some on a few
-    // targets (small basins: target 23 of IRB6400 gives 1 of 8 in 61 searches, 6 in 1001).
+    // All mode should find every GPF solution. It misses some near unflagged singular
+    // poses, where the basins are small: IRB6400 target 23 has its wrist centre 0.75 mm
+    // from axis 1 (smallest singular value of the scaled Jacobian 1e-4) and gives 1 of 8
+    // in 61 searches, 6 in 1001. Hence a share, not every target.
     if (from_all.solutions.size() == analytic.solutions.size()) ++complete;
     std::vector<int> matches_per_gpf(analytic.solutions.size(), 0);
     const IkResult from_nearest = numeric.solve(chain, target, nearest);
