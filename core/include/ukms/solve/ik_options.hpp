@@ -12,7 +12,9 @@ namespace ukms {
 struct IkOptions {
   enum class Mode {
     all,      ///< every solution the solver finds (analytic: all eight, thesis order)
-    nearest,  ///< only the solution nearest the seed (weighted joint distance)
+    nearest,  ///< only the solution nearest the seed: by weighted joint distance where the
+              ///< solver enumerates (GPF); an iterative solver returns the one its search
+              ///< from the seed reaches, the seed's branch, which the weights do not steer
   };
   Mode mode = Mode::all;
   /// Joint values (rad or mm) to stay near: keeps a free joint at a singularity,
