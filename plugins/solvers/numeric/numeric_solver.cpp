@@ -19,7 +19,7 @@ namespace {
 // kNearSeedSpread) before the search spreads over the whole joint space.
 constexpr int kNearSeedRestarts = 4;
 // Nearest mode: searches near the seed after a solution on another arm or elbow
-// branch than the seed's, before that solution is returned.
+// branch than the seed's, or a whole turn away from it, before that one is returned.
 constexpr int kBranchRetries = 4;
 // ... when that solution is this close to the seed (rad or mm, any joint): tracking.
 constexpr double kTrackingRadius = 0.5;
