@@ -7,7 +7,21 @@
 using namespace ukms;
 using namespace ukms::test;
 
+namespace {
+// The 5 ms budget is sized for optimised code: a debug or sanitizer build (the debug and
+// asan presets) runs the solver tens of times slower, so there the case checks nothing.
+#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
+constexpr bool kUnoptimised = false;
+#else
+constexpr bool kUnoptimised = true;
+#endif
+}  // namespace
+
 TEST_CASE("the default time budget (5 ms) solves at least 99 % of 1,000 random UR5 and iiwa targets") {
+  if (kUnoptimised) {
+    MESSAGE("not an optimised build: the 5 ms budget is not what it is sized for, nothing checked");
+    return;
+  }
   NumericPlugin p;
   const IkOptions defaults;
   REQUIRE(defaults.time_budget_s == 0.005);
