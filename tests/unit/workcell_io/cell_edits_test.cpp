@@ -3,25 +3,19 @@
 // nothing left in the cell names an object that is gone.
 #include <doctest/doctest.h>
 
-#include <fstream>
-#include <sstream>
 
 #include "built_plugins.hpp"
+#include "cell_round_trip.hpp"
 #include "path_targets.hpp"
 #include "ukms/io/cell_file.hpp"
 
 using namespace ukms;
 using ukms::test::built_plugins;
+using ukms::test::case_study_one_text;
+using ukms::test::saved_and_loaded;
 using ukms::test::targets_of;
 
 namespace {
-
-std::string case_study_one_text() {
-  std::ifstream in(std::string(UKMS_SOURCE_DIR) + "/examples/case_study_1.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 void replace(std::string& text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
@@ -29,20 +23,7 @@ void replace(std::string& text, const std::string& from, const std::string& to) 
   text.replace(at, from.size(), to);
 }
 
-WorkCell parsed(const std::string& text) {
-  auto cell = parse_work_cell(text, "case_study_1.yaml", built_plugins());
-  REQUIRE_MESSAGE(cell, (cell ? "" : cell.error().message));
-  return std::move(*cell);
-}
-
-/// The cell saved, loaded and saved again: the same text (and it loads at all).
-std::string saved_and_loaded(const WorkCell& cell) {
-  const std::string yaml = work_cell_to_yaml(cell);
-  auto again = parse_work_cell(yaml, "saved.yaml", built_plugins());
-  REQUIRE_MESSAGE(again, (again ? "" : again.error().message));
-  CHECK(work_cell_to_yaml(*again) == yaml);
-  return yaml;
-}
+WorkCell parsed(const std::string& text) { return test::parsed(text, "case_study_1.yaml"); }
 
 /// The saved line of the move to `target`.
 std::string move_line(const std::string& yaml, const std::string& target) {

@@ -5,23 +5,17 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 #include "built_plugins.hpp"
+#include "cell_round_trip.hpp"
 #include "ukms/io/cell_file.hpp"
 
 using namespace ukms;
 using ukms::test::built_plugins;
+using ukms::test::case_study_one_text;
+using ukms::test::saved_and_loaded;
 
 namespace {
-
-std::string case_study_one_text() {
-  std::ifstream in(std::string(UKMS_SOURCE_DIR) + "/examples/case_study_1.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // Case study one with `lines` after the robot's "solver: gpf" (line 25), so the first
 // of them is line 26.
@@ -35,19 +29,7 @@ std::string with_robot_lines(const std::string& lines) {
   return text;
 }
 
-WorkCell parsed(const std::string& text) {
-  auto cell = parse_work_cell(text, "cell.yaml", built_plugins());
-  REQUIRE_MESSAGE(cell, (cell ? "" : cell.error().message));
-  return std::move(*cell);
-}
-
-std::string saved_and_loaded(const WorkCell& cell) {
-  const std::string yaml = work_cell_to_yaml(cell);
-  auto again = parse_work_cell(yaml, "saved.yaml", built_plugins());
-  REQUIRE_MESSAGE(again, (again ? "" : again.error().message));
-  CHECK(work_cell_to_yaml(*again) == yaml);
-  return yaml;
-}
+WorkCell parsed(const std::string& text) { return test::parsed(text, "cell.yaml"); }
 
 const RobotExportSettings& settings_of(const WorkCell& cell) {
   const auto it = cell.export_settings.find(*cell.robot_node());
