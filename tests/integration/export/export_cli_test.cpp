@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "export_run.hpp"
 #include "shell_command.hpp"
 #include "ukms/export/program_check.hpp"
 #include "ukms/io/atomic_file.hpp"
@@ -22,15 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
-
-Run run(const std::string& args) {
-  const auto r = ukms::test::run_command(std::string(UKMS_CLI) + " export " + args + " 2>&1");
-  return {r.code, r.out};
-}
+using ukms::test::run_export;
 
 std::string cell(const char* name) { return std::string(UKMS_SOURCE_DIR) + "/examples/" + name; }
 
@@ -83,7 +76,7 @@ TEST_CASE("ukms export: case study 1 in every format passes the lint and equals 
       CAPTURE(format);
       CAPTURE(cartesian);
       const fs::path out = scratch(std::string(format) + (cartesian ? "-c" : ""));
-      const Run r = run(cell("case_study_1.yaml") + " --format " + format + " -o " + out.string() +
+      const auto r = run_export(cell("case_study_1.yaml") + " --format " + format + " -o " + out.string() +
                         " --timestamp '2024-01-01 12:00:00'" + (cartesian ? " --cartesian" : ""));
       REQUIRE_MESSAGE(r.code == 0, r.output);
       const std::vector<ukms::ExportedFile> files = read_export(out);
@@ -128,7 +121,7 @@ TEST_CASE("ukms export: case study 2 is refused in every format, naming the move
   for (const char* format : kFormats) {
     CAPTURE(format);
     const fs::path out = scratch(std::string("cs2-") + format);
-    const Run r = run(cell("case_study_2.yaml") + " --format " + format + " -o " + out.string());
+    const auto r = run_export(cell("case_study_2.yaml") + " --format " + format + " -o " + out.string());
     CHECK(r.code == 3);
     CHECK(r.output == expected);
     CHECK_FALSE(fs::exists(out));  // nothing written
@@ -136,28 +129,30 @@ TEST_CASE("ukms export: case study 2 is refused in every format, naming the move
 }
 
 TEST_CASE("ukms export: an unknown format lists the formats, bad input exits non-zero") {
-  const Run list = run(cell("case_study_1.yaml") + " --format nope -o " + scratch("nope").string());
+  const auto list = run_export(cell("case_study_1.yaml") + " --format nope -o " + scratch("nope").string());
   CHECK(list.code == 1);
   for (const char* format : kFormats) CHECK(list.output.find(std::string("  ") + format) != std::string::npos);
   // A bare --format lists them on stdout and succeeds, also in front of another option.
   for (const std::string& args : {std::string("--format"), std::string("--format -o ") + scratch("bare").string()}) {
-    const Run bare = run(cell("case_study_1.yaml") + " " + args);
+    const auto bare = run_export(cell("case_study_1.yaml") + " " + args);
     CHECK(bare.code == 0);
     for (const char* format : kFormats) CHECK(bare.output.find(std::string("  ") + format) != std::string::npos);
   }
   CHECK_FALSE(fs::exists(scratch("bare")));
-  const Run listed = run(cell("case_study_1.yaml") + " --format --json");  // stdout is one JSON document
+  const auto listed = run_export(cell("case_study_1.yaml") + " --format --json");  // stdout is one JSON document
   REQUIRE(listed.code == 0);
   const auto formats = nlohmann::json::parse(listed.output).at("formats");
   REQUIRE(formats.size() == std::size(kFormats));
   for (const char* format : kFormats)
     CHECK(std::any_of(formats.begin(), formats.end(), [&](const auto& f) { return f.at("id") == format; }));
-  const Run missing = run("/nonexistent/cell.yaml --format fanuc-ls -o " + scratch("missing").string());
+  const auto missing = run_export("/nonexistent/cell.yaml --format fanuc-ls -o " + scratch("missing").string());
   CHECK(missing.code == 2);
-  const Run bad_path = run(cell("case_study_1.yaml") + " --format fanuc-ls --path nope -o " + scratch("bad").string());
+  const auto bad_path =
+      run_export(cell("case_study_1.yaml") + " --format fanuc-ls --path nope -o " + scratch("bad").string());
   CHECK(bad_path.code == 2);
   CHECK(bad_path.output.find("no path 'nope'") != std::string::npos);
-  const Run bad_setting = run(cell("case_study_1.yaml") + " --format fanuc-ls --set fanuc.turn_joints=9 -o " + scratch("set").string());
+  const auto bad_setting = run_export(cell("case_study_1.yaml") + " --format fanuc-ls --set fanuc.turn_joints=9 -o " +
+                                      scratch("set").string());
   CHECK(bad_setting.code == 2);
   CHECK(bad_setting.output.find("fanuc.turn_joints") != std::string::npos);
 }
@@ -165,7 +160,7 @@ TEST_CASE("ukms export: an unknown format lists the formats, bad input exits non
 TEST_CASE("ukms export: a file that cannot be written leaves the earlier export whole") {
   const fs::path out = scratch("all-or-none");
   const std::string args = cell("case_study_1.yaml") + " --format kuka-krl -o " + out.string();
-  REQUIRE(run(args).code == 0);
+  REQUIRE(run_export(args).code == 0);
   std::ifstream src_in(out / "cube_edge.src");
   const std::string src((std::istreambuf_iterator<char>(src_in)), std::istreambuf_iterator<char>());
   // The .dat now names a folder that does not exist: its temporary cannot be made.
@@ -173,7 +168,7 @@ TEST_CASE("ukms export: a file that cannot be written leaves the earlier export 
   fs::create_symlink("/nonexistent-ukms-folder/cube_edge.dat", out / "cube_edge.dat");
   std::ofstream(out / "cube_edge.src", std::ios::trunc) << "the earlier export\n";
 
-  const Run failed = run(args);
+  const auto failed = run_export(args);
   CHECK(failed.code == 2);
   CHECK(failed.output.find("cube_edge.dat") != std::string::npos);
   std::ifstream again(out / "cube_edge.src");

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "export_run.hpp"
 #include "shell_command.hpp"
 #include "ukms/io/atomic_file.hpp"
 
@@ -14,15 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
-
-Run run(const std::string& args) {
-  const auto r = ukms::test::run_command(std::string(UKMS_CLI) + " export " + args + " 2>&1");
-  return {r.code, r.out};
-}
+using ukms::test::run_export;
 
 fs::path scratch(const std::string& name) {
   fs::path d = fs::path(UKMS_BINARY_DIR) / "test-output" / "export-settings" / name;
@@ -56,7 +49,7 @@ std::string read(const fs::path& p) {
 std::string fanuc(const fs::path& cell, const std::string& extra, const std::string& file) {
   const fs::path out = cell.parent_path() / "out";
   fs::remove_all(out);
-  const Run r = run(cell.string() + " --format fanuc-ls --cartesian --timestamp '2024-01-01 12:00:00' -o " +
+  const auto r = run_export(cell.string() + " --format fanuc-ls --cartesian --timestamp '2024-01-01 12:00:00' -o " +
                     out.string() + " " + extra);
   REQUIRE_MESSAGE(r.code == 0, r.output);
   return read(out / file);
@@ -101,19 +94,19 @@ TEST_CASE("ukms export: a bad stored setting is a cell error naming file, line a
   for (const Case& c : cases) {
     CAPTURE(c.name);
     const fs::path cell = cell_with(c.name, c.line);
-    const Run r = run(cell.string() + " --format " + c.format + " -o " + (cell.parent_path() / "out").string());
+    const auto r = run_export(cell.string() + " --format " + c.format + " -o " + (cell.parent_path() / "out").string());
     CHECK(r.code == 2);
     CHECK_MESSAGE(r.output.find("ukms export: " + cell.string() + ":" + c.says) != std::string::npos, r.output);
     CHECK_FALSE(fs::exists(cell.parent_path() / "out"));
   }
   // A setting of another exporter is not read by this one; a --set of the bad key replaces it.
   const fs::path other = cell_with("other", "    export: {abb.confl: maybe}\n");
-  CHECK(run(other.string() + " --format fanuc-ls -o " + (other.parent_path() / "out").string()).code == 0);
+  CHECK(run_export(other.string() + " --format fanuc-ls -o " + (other.parent_path() / "out").string()).code == 0);
   const fs::path bad = cell_with("replaced", "    export: {fanuc.elbow_polarity: 2}\n");
   const std::string out = " -o " + (bad.parent_path() / "out").string();
-  CHECK(run(bad.string() + " --format fanuc-ls --set fanuc.elbow_polarity=-1" + out).code == 0);
+  CHECK(run_export(bad.string() + " --format fanuc-ls --set fanuc.elbow_polarity=-1" + out).code == 0);
   // A bad --set is the command line's, named without a place in the file.
-  const Run cli = run(bad.string() + " --format fanuc-ls --set fanuc.elbow_polarity=3" + out);
+  const auto cli = run_export(bad.string() + " --format fanuc-ls --set fanuc.elbow_polarity=3" + out);
   CHECK(cli.code == 2);
   CHECK(cli.output.find("ukms export: fanuc-ls: setting 'fanuc.elbow_polarity': '3' is not one of 1, -1") !=
         std::string::npos);
@@ -122,7 +115,7 @@ TEST_CASE("ukms export: a bad stored setting is a cell error naming file, line a
 TEST_CASE("ukms export: with --cartesian a wrist-singular joint move is written as joints, with a warning") {
   const fs::path cell = cell_with("wrist", "");
   const fs::path out = cell.parent_path() / "out";
-  const Run r = run(cell.string() + " --format abb-rapid --cartesian -o " + out.string());
+  const auto r = run_export(cell.string() + " --format abb-rapid --cartesian -o " + out.string());
   REQUIRE_MESSAGE(r.code == 0, r.output);
   CHECK(r.output.find("ukms export: warning: move 7 ('Home') is at a wrist singularity (J4 and J6 axes within "
                       "0.1 deg of parallel): written as joints, not as a Cartesian target\n") != std::string::npos);
@@ -130,6 +123,6 @@ TEST_CASE("ukms export: with --cartesian a wrist-singular joint move is written 
   const std::string mod = read(out / "cube_edge.mod");
   CHECK(mod.find("MoveAbsJ jHome \\NoEOffs,") != std::string::npos);
   CHECK(mod.find("MoveJ pP1,") != std::string::npos);
-  const Run joints = run(cell.string() + " --format abb-rapid -o " + out.string());
+  const auto joints = run_export(cell.string() + " --format abb-rapid -o " + out.string());
   CHECK(joints.output.find("warning") == std::string::npos);  // only --cartesian writes targets
 }
